@@ -1,0 +1,17 @@
+# The project's commands; each sets up .venv (pinned) first when it is missing.
+.PHONY: run test bench venv clean
+
+venv:
+	@scripts/bootstrap
+
+run: venv
+	@.venv/bin/robot-kinematics experiment
+
+test: venv
+	@.venv/bin/python -m pytest
+
+bench: venv
+	@.venv/bin/python bench/run_all.py
+
+clean:
+	rm -rf .venv build install log

@@ -1,0 +1,191 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Kinematics of the 3-link arm (paper section 3, SPEC 2).
+
+Units: metres, radians, seconds; positions in the base frame. With
+``rho = l2 cos theta2 + l3 cos(theta2 + theta3)`` the horizontal reach,
+
+.. math::
+
+    p = (\\rho \\cos\\theta_1, \\; \\rho \\sin\\theta_1, \\;
+         l_1 + l_2 \\sin\\theta_2 + l_3 \\sin(\\theta_2 + \\theta_3))
+
+and the tool velocity and acceleration are ``v = J qd`` and
+``a = J qdd + Jdot qd``.
+"""
+
+import numpy as np
+import numpy.typing as npt
+
+from robot_kinematics.core.models import ThreeLinkArm
+from robot_kinematics.core.validation import finite_array, first_bad, SampleError
+
+ELBOWS = ('up', 'down')
+"""Elbow branches: ``up`` is ``theta3 <= 0`` (elbow above the shoulder-tool line)."""
+
+SINGULARITY_TOLERANCE = 1e-9
+"""Smallest accepted ``|det J| / (l2 l3 (l2 + l3))``, dimensionless."""
+
+
+def _trig(arm: ThreeLinkArm, q: np.ndarray):
+    """Return ``c1, s1, rho, height`` and ``c23, s23`` for ``q`` of shape (N, 3)."""
+    _, l2, l3 = arm.lengths
+    theta1, theta2, theta23 = q[:, 0], q[:, 1], q[:, 1] + q[:, 2]
+    c2, s2, c23, s23 = np.cos(theta2), np.sin(theta2), np.cos(theta23), np.sin(theta23)
+    rho = l2 * c2 + l3 * c23
+    height = l2 * s2 + l3 * s23
+    return np.cos(theta1), np.sin(theta1), rho, height, c23, s23
+
+
+def tool_position(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
+    """
+    Tool position of the 3-link arm.
+
+    Parameters
+    ----------
+    q : array_like, shape (N, 3)
+        Joint angles, rad.
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3)
+        Tool positions, m.
+    """
+    c1, s1, rho, height, _, _ = _trig(arm, finite_array(q, 'q', (3,)).reshape(-1, 3))
+    return np.stack([rho * c1, rho * s1, arm.lengths[0] + height], axis=-1)
+
+
+def joint_angles(arm: ThreeLinkArm, position: npt.ArrayLike, elbow: str = 'up') -> np.ndarray:
+    """
+    Closed-form inverse kinematics, facing the tool point.
+
+    Parameters
+    ----------
+    position : array_like, shape (N, 3)
+        Tool positions, m.
+    elbow : {'up', 'down'}
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3)
+        Joint angles, rad, with ``theta1 = atan2(py, px)``.
+
+    Raises
+    ------
+    SampleError
+        When a point is out of reach, naming the first such point.
+    """
+    if elbow not in ELBOWS:
+        raise ValueError(f"elbow must be 'up' or 'down', got {elbow!r}")
+    position = finite_array(position, 'position', (3,)).reshape(-1, 3)
+    l1, l2, l3 = arm.lengths
+    reach = np.hypot(position[:, 0], position[:, 1])
+    height = position[:, 2] - l1
+    cos3 = (reach ** 2 + height ** 2 - l2 ** 2 - l3 ** 2) / (2.0 * l2 * l3)
+    index = first_bad(np.abs(cos3) > 1.0)
+    if index is not None:
+        raise SampleError(index, f'point {index} {position[index].tolist()} m is out of reach: its '
+                         f'distance from the shoulder must lie in [{abs(l2 - l3):g}, {l2 + l3:g}] m')
+    theta3 = np.arccos(cos3) * (-1.0 if elbow == 'up' else 1.0)
+    theta2 = (np.arctan2(height, reach)
+              - np.arctan2(l3 * np.sin(theta3), l2 + l3 * np.cos(theta3)))
+    return np.stack([np.arctan2(position[:, 1], position[:, 0]), theta2, theta3], axis=-1)
+
+
+def jacobian(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
+    """
+    Position Jacobian ``J = dp/dq``.
+
+    Parameters
+    ----------
+    q : array_like, shape (N, 3)
+        Joint angles, rad.
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3, 3)
+        ``J[n, i, j] = d p_i / d q_j``, m/rad.
+    """
+    q = finite_array(q, 'q', (3,)).reshape(-1, 3)
+    c1, s1, rho, height, c23, s23 = _trig(arm, q)
+    l3 = arm.lengths[2]
+    zero = np.zeros_like(rho)
+    return np.stack([
+        np.stack([-rho * s1, -c1 * height, -c1 * l3 * s23], axis=-1),
+        np.stack([rho * c1, -s1 * height, -s1 * l3 * s23], axis=-1),
+        np.stack([zero, rho, l3 * c23], axis=-1)], axis=-2)
+
+
+def jacobian_derivative(arm: ThreeLinkArm, q: npt.ArrayLike, qd: npt.ArrayLike) -> np.ndarray:
+    """
+    Time derivative of the Jacobian, ``Jdot = sum_k dJ/dq_k qd_k``.
+
+    Parameters
+    ----------
+    q, qd : array_like, shape (N, 3)
+        Joint angles (rad) and velocities (rad/s).
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3, 3)
+        m/(rad s).
+    """
+    q = finite_array(q, 'q', (3,)).reshape(-1, 3)
+    qd = finite_array(qd, 'qd', (3,)).reshape(-1, 3)
+    c1, s1, rho, height, c23, s23 = _trig(arm, q)
+    l3 = arm.lengths[2]
+    w1, w23 = qd[:, 0], qd[:, 1] + qd[:, 2]
+    rho_dot = -(height * qd[:, 1] + l3 * s23 * qd[:, 2])
+    height_dot = rho * qd[:, 1] + l3 * c23 * qd[:, 2]
+    zero = np.zeros_like(rho)
+    return np.stack([
+        np.stack([-rho_dot * s1 - rho * c1 * w1,
+                  s1 * w1 * height - c1 * height_dot,
+                  l3 * (s1 * w1 * s23 - c1 * c23 * w23)], axis=-1),
+        np.stack([rho_dot * c1 - rho * s1 * w1,
+                  -c1 * w1 * height - s1 * height_dot,
+                  -l3 * (c1 * w1 * s23 + s1 * c23 * w23)], axis=-1),
+        np.stack([zero, rho_dot, -l3 * s23 * w23], axis=-1)], axis=-2)
+
+
+def joint_rates(arm: ThreeLinkArm, q: npt.ArrayLike, tool_velocity: npt.ArrayLike,
+                tool_acceleration: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+    """
+    Joint velocities and accelerations that give a tool velocity and acceleration.
+
+    .. math::
+
+        \\dot q = J^{-1} v, \\qquad \\ddot q = J^{-1} (a - \\dot J \\dot q)
+
+    Parameters
+    ----------
+    q : array_like, shape (N, 3)
+        Joint angles, rad.
+    tool_velocity, tool_acceleration : array_like, shape (N, 3)
+        m/s and m/s^2, in the base frame.
+
+    Returns
+    -------
+    qd, qdd : numpy.ndarray, shape (N, 3)
+        rad/s and rad/s^2.
+
+    Raises
+    ------
+    SampleError
+        At a kinematic singularity (tool on the base axis or elbow stretched),
+        naming the first singular sample.
+    """
+    J = jacobian(arm, q)
+    _, l2, l3 = arm.lengths
+    conditioning = np.abs(np.linalg.det(J)) / (l2 * l3 * (l2 + l3))
+    index = first_bad(conditioning < SINGULARITY_TOLERANCE)
+    if index is not None:
+        raise SampleError(index, f'sample {index} is at a kinematic singularity (tool on the base axis '
+                         f'or elbow stretched): joint rates are undefined')
+    velocity = finite_array(tool_velocity, 'tool_velocity', (3,)).reshape(-1, 3)
+    acceleration = finite_array(tool_acceleration, 'tool_acceleration', (3,)).reshape(-1, 3)
+    qd = np.linalg.solve(J, velocity[..., None])[..., 0]
+    Jdot_qd = np.einsum('nij,nj->ni', jacobian_derivative(arm, q, qd), qd)
+    qdd = np.linalg.solve(J, (acceleration - Jdot_qd)[..., None])[..., 0]
+    return qd, qdd

@@ -1,0 +1,203 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Joint torques of the 3-link point-mass arm, term by term (paper eq. 3.3, SPEC 2).
+
+Units: rad, rad/s, rad/s^2, N m. The torque of joint i is
+
+.. math::
+
+    F_i = D_{ii} \\ddot q_i + \\sum_{j \\ne i} D_{ij} \\ddot q_j + I_{ai} \\ddot q_i
+        + \\sum_j D_{ijj} \\dot q_j^2 + \\sum_{j<k} D_{ijk} \\dot q_j \\dot q_k + D_i
+
+(effective inertia, coupling inertia, actuator inertia, centripetal, Coriolis,
+gravity), with ``D_ijk`` for ``j < k`` the whole coefficient of
+``qd_j qd_k``. The coefficients are those of SPEC 2, with the paper's
+misprints corrected; ``rho = l2 c2 + l3 c23`` is the horizontal reach.
+"""
+
+from dataclasses import dataclass, fields
+
+import numpy as np
+import numpy.typing as npt
+
+from robot_kinematics.core.models import ThreeLinkArm
+from robot_kinematics.core.validation import finite_array
+
+BLOCK_SIZE = 16384
+"""Samples evaluated per pass, so that the work arrays stay in the CPU cache."""
+
+
+@dataclass(frozen=True)
+class TorqueTerms:
+    """
+    The six terms of each joint torque, each an array of shape (N, 3) in N m.
+
+    Attributes
+    ----------
+    effective_inertia, coupling_inertia, actuator_inertia, centripetal, coriolis, gravity
+    """
+
+    effective_inertia: np.ndarray
+    coupling_inertia: np.ndarray
+    actuator_inertia: np.ndarray
+    centripetal: np.ndarray
+    coriolis: np.ndarray
+    gravity: np.ndarray
+
+    @property
+    def total(self) -> np.ndarray:
+        """Sum of the six terms, shape (N, 3), N m."""
+        return sum(getattr(self, name) for name in TERM_NAMES)
+
+
+TERM_NAMES = tuple(f.name for f in fields(TorqueTerms))
+"""Names of the torque terms, in the order of :class:`TorqueTerms`."""
+
+
+def _coefficients(arm: ThreeLinkArm, q: np.ndarray) -> dict[str, np.ndarray]:
+    """
+    The D coefficients of SPEC 2 at joint angles ``q`` of shape (3, N).
+
+    .. math::
+
+        D_{11} = m_2 l_2^2 c_2^2 + m_3 \\rho^2, \\quad
+        D_{22} = m_2 l_2^2 + m_3 (l_2^2 + l_3^2 + 2 l_2 l_3 c_3), \\quad
+        D_{33} = m_3 l_3^2, \\quad D_{23} = m_3 (l_3^2 + l_2 l_3 c_3)
+
+        D_{211} = m_2 l_2^2 s_2 c_2 + m_3 \\rho (l_2 s_2 + l_3 s_{23}), \\quad
+        D_{311} = m_3 l_3 \\rho s_{23}, \\quad
+        D_{322} = -D_{233} = m_3 l_2 l_3 s_3
+
+        D_{112} = -2 D_{211}, \\quad D_{113} = -2 D_{311}, \\quad
+        D_{223} = -2 m_3 l_2 l_3 s_3, \\quad
+        D_2 = g (m_2 l_2 c_2 + m_3 \\rho), \\quad D_3 = g m_3 l_3 c_{23}
+    """
+    _, l2, l3 = arm.lengths
+    _, m2, m3 = arm.masses
+    c2, s2 = np.cos(q[1]), np.sin(q[1])
+    c3, s3 = np.cos(q[2]), np.sin(q[2])
+    c23, s23 = np.cos(q[1] + q[2]), np.sin(q[1] + q[2])
+    l2c2 = l2 * c2
+    rho = l2c2 + l3 * c23
+    m3_l2_l3_s3 = (m3 * l2 * l3) * s3
+    d211 = (m2 * l2) * l2c2 * s2 + m3 * rho * (l2 * s2 + l3 * s23)
+    d311 = (m3 * l3) * rho * s23
+    return {
+        'D11': m2 * l2c2 * l2c2 + m3 * rho * rho,
+        'D22': (m2 * l2 ** 2 + m3 * (l2 ** 2 + l3 ** 2)) + (2.0 * m3 * l2 * l3) * c3,
+        'D33': np.full_like(c3, m3 * l3 ** 2),
+        'D23': m3 * l3 ** 2 + (m3 * l2 * l3) * c3,
+        'D211': d211, 'D311': d311, 'D233': -m3_l2_l3_s3, 'D322': m3_l2_l3_s3,
+        'D112': -2.0 * d211, 'D113': -2.0 * d311, 'D223': -2.0 * m3_l2_l3_s3,
+        'D2': arm.gravity * (m2 * l2c2 + m3 * rho),
+        'D3': (arm.gravity * m3 * l3) * c23,
+    }
+
+
+def _states(q, qd=None, qdd=None) -> list[np.ndarray]:
+    """Validate joint states of shape (N, 3) and return them transposed to (3, N)."""
+    arrays = []
+    for name, value in (('q', q), ('qd', qd), ('qdd', qdd)):
+        if value is not None:
+            arrays.append(np.ascontiguousarray(finite_array(value, name, (3,)).reshape(-1, 3).T))
+    if len({a.shape for a in arrays}) > 1:
+        raise ValueError(f'q, qd and qdd must have the same shape, got {[a.T.shape for a in arrays]}')
+    return arrays
+
+
+def joint_torque_terms(arm: ThreeLinkArm, q: npt.ArrayLike, qd: npt.ArrayLike,
+                       qdd: npt.ArrayLike) -> TorqueTerms:
+    """
+    Every term of every joint torque, for a batch of states.
+
+    Parameters
+    ----------
+    arm : ThreeLinkArm
+    q, qd, qdd : array_like, shape (N, 3)
+        Joint angles (rad), velocities (rad/s) and accelerations (rad/s^2).
+
+    Returns
+    -------
+    TorqueTerms
+        Six arrays of shape (N, 3), N m; ``.total`` is their sum.
+    """
+    q, qd, qdd = _states(q, qd, qdd)
+    terms = np.empty((len(TERM_NAMES), 3, q.shape[1]))
+    for start in range(0, q.shape[1], BLOCK_SIZE):
+        block = slice(start, start + BLOCK_SIZE)
+        _terms_block(arm, q[:, block], qd[:, block], qdd[:, block], terms[:, :, block])
+    return TorqueTerms(*(term.T for term in terms))
+
+
+def _terms_block(arm, q, qd, qdd, out) -> None:
+    """Fill ``out[term, joint, sample]`` for one block of (3, n) states."""
+    D = _coefficients(arm, q)
+    effective, coupling, actuator, centripetal, coriolis, gravity = out
+    effective[0] = D['D11'] * qdd[0]
+    effective[1] = D['D22'] * qdd[1]
+    effective[2] = D['D33'] * qdd[2]
+    coupling[0] = 0.0
+    coupling[1] = D['D23'] * qdd[2]
+    coupling[2] = D['D23'] * qdd[1]
+    np.multiply(np.asarray(arm.actuator_inertias)[:, None], qdd, out=actuator)
+    qd1_sq, qd2_sq, qd3_sq = qd * qd
+    centripetal[0] = 0.0
+    centripetal[1] = D['D211'] * qd1_sq + D['D233'] * qd3_sq
+    centripetal[2] = D['D311'] * qd1_sq + D['D322'] * qd2_sq
+    coriolis[0] = qd[0] * (D['D112'] * qd[1] + D['D113'] * qd[2])
+    coriolis[1] = D['D223'] * qd[1] * qd[2]
+    coriolis[2] = 0.0
+    gravity[0] = 0.0
+    gravity[1] = D['D2']
+    gravity[2] = D['D3']
+
+
+def link_inertia_matrix(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
+    """
+    The links' inertia matrix ``D_ij``, without the actuators.
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3, 3)
+        kg m^2; add ``diag(arm.actuator_inertias)`` for the full mass matrix.
+    """
+    (q,) = _states(q)
+    D = _coefficients(arm, q)
+    matrix = np.zeros((q.shape[1], 3, 3))
+    matrix[:, 0, 0], matrix[:, 1, 1], matrix[:, 2, 2] = D['D11'], D['D22'], D['D33']
+    matrix[:, 1, 2] = matrix[:, 2, 1] = D['D23']
+    return matrix
+
+
+def mass_matrix(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
+    """Full mass matrix ``D + diag(Ia)``, shape (N, 3, 3), kg m^2."""
+    return link_inertia_matrix(arm, q) + np.diag(arm.actuator_inertias)
+
+
+def velocity_coefficients(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
+    """
+    Centripetal and Coriolis coefficients ``D_ijk`` for ``j <= k``.
+
+    The velocity torque is ``sum_{j <= k} C[:, i, j, k] qd_j qd_k``; entries
+    with ``j > k`` are zero.
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3, 3, 3)
+        N m s^2 / rad^2.
+    """
+    (q,) = _states(q)
+    D = _coefficients(arm, q)
+    coefficients = np.zeros((q.shape[1], 3, 3, 3))
+    for name in ('D211', 'D233', 'D311', 'D322', 'D112', 'D113', 'D223'):
+        i, j, k = (int(digit) - 1 for digit in name[1:])
+        coefficients[:, i, j, k] = D[name]
+    return coefficients
+
+
+def gravity_torque(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
+    """Gravity torque ``D_i``, shape (N, 3), N m."""
+    (q,) = _states(q)
+    D = _coefficients(arm, q)
+    return np.stack([np.zeros_like(D['D2']), D['D2'], D['D3']], axis=-1)

@@ -1,0 +1,121 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+The two manipulators of the paper as immutable model objects.
+
+All parameters are in SI units: m, rad, kg, kg m^2, m/s^2. Defaults: the
+6-link arm's lengths are illustrative (the paper prints none; Table 1 needs
+``l2 == l3``); the 3-link arm is the paper's Table 2.
+"""
+
+from dataclasses import dataclass, field
+from functools import cached_property
+import math
+
+import numpy as np
+
+from robot_kinematics.core.dh import DHChain
+
+HALF_PI = math.pi / 2
+
+
+def _joint_names(n: int) -> tuple[str, ...]:
+    return tuple(f'joint_{i}' for i in range(1, n + 1))
+
+
+@dataclass(frozen=True)
+class SixLinkArm:
+    """
+    The 6-revolute-joint arm of the paper's section 2 (SPEC section 1).
+
+    Attributes
+    ----------
+    l1 : float
+        Height of the shoulder (joint 2 axis) above the base, m.
+    l2, l3 : float
+        Upper arm and forearm lengths, m.
+    l4 : float
+        Length of link 4, from joint 4 to the wrist point, m.
+    le : float
+        Tool length, from the wrist point to the tool point along ``a``, m.
+    lower, upper : tuple of float
+        Joint limits, rad; infinite by default.
+    """
+
+    l1: float = 0.35
+    l2: float = 0.25
+    l3: float = 0.25
+    l4: float = 0.10
+    le: float = 0.10
+    joint_names: tuple[str, ...] = _joint_names(6)
+    lower: tuple[float, ...] = (-math.inf,) * 6
+    upper: tuple[float, ...] = (math.inf,) * 6
+
+    def __post_init__(self):
+        for name in ('l1', 'l4', 'le'):
+            if not (math.isfinite(getattr(self, name)) and getattr(self, name) >= 0.0):
+                raise ValueError(f'{name} must be a finite length >= 0 m, got {getattr(self, name)}')
+        for name in ('l2', 'l3'):
+            if not (math.isfinite(getattr(self, name)) and getattr(self, name) > 0.0):
+                raise ValueError(f'{name} must be a finite length > 0 m, got {getattr(self, name)}')
+        _check_limits(self.lower, self.upper, len(self.joint_names), 6)
+
+    @cached_property
+    def chain(self) -> DHChain:
+        """The DH table of SPEC section 1."""
+        return DHChain(
+            d=(self.l1, 0.0, 0.0, 0.0, 0.0, self.le),
+            a=(0.0, self.l2, self.l3, self.l4, 0.0, 0.0),
+            alpha=(HALF_PI, 0.0, 0.0, HALF_PI, HALF_PI, 0.0),
+            joint_names=self.joint_names)
+
+
+@dataclass(frozen=True)
+class ThreeLinkArm:
+    """
+    The 3-link point-mass arm of the paper's section 3 (SPEC section 2).
+
+    Joint 1 is the base yaw, joints 2 and 3 pitch about parallel horizontal
+    axes; theta2 is measured up from the horizontal, theta3 from link 2. The
+    mass of each link sits at its far end.
+
+    Attributes
+    ----------
+    lengths : tuple of float
+        ``(l1, l2, l3)``, m; l1 is the shoulder height above the base.
+    masses : tuple of float
+        ``(m1, m2, m3)``, kg; m1 sits on the base axis and adds no torque.
+    actuator_inertias : tuple of float
+        ``(Ia1, Ia2, Ia3)``, kg m^2, reflected to the joint side.
+    gravity : float
+        Magnitude of gravity along -z, m/s^2.
+    """
+
+    lengths: tuple[float, float, float] = (0.0, 0.4, 0.336)
+    masses: tuple[float, float, float] = (20.0, 6.6, 7.5)
+    actuator_inertias: tuple[float, float, float] = (5.654609, 2.004699, 0.8237586)
+    gravity: float = 9.81
+    joint_names: tuple[str, ...] = field(default=_joint_names(3))
+
+    def __post_init__(self):
+        for name in ('lengths', 'masses', 'actuator_inertias'):
+            values = np.asarray(getattr(self, name), dtype=np.float64)
+            if values.shape != (3,) or not np.isfinite(values).all() or (values < 0).any():
+                raise ValueError(f'{name} must be three finite numbers >= 0, got {values}')
+            object.__setattr__(self, name, tuple(float(v) for v in values))
+        if self.lengths[1] <= 0.0 or self.lengths[2] <= 0.0:
+            raise ValueError(f'l2 and l3 must be > 0 m, got {self.lengths[1:]}')
+        if not (math.isfinite(self.gravity) and self.gravity >= 0.0):
+            raise ValueError(f'gravity must be a finite number >= 0 m/s^2, got {self.gravity}')
+        if len(self.joint_names) != 3:
+            raise ValueError(f'joint_names must hold 3 names, got {self.joint_names}')
+
+
+def _check_limits(lower, upper, n_names: int, n_joints: int) -> None:
+    if n_names != n_joints:
+        raise ValueError(f'joint_names must hold {n_joints} names, got {n_names}')
+    lower, upper = np.asarray(lower, dtype=np.float64), np.asarray(upper, dtype=np.float64)
+    if lower.shape != (n_joints,) or upper.shape != (n_joints,):
+        raise ValueError(f'joint limits must hold {n_joints} values each')
+    if np.isnan(lower).any() or np.isnan(upper).any() or (lower > upper).any():
+        raise ValueError(f'joint limits need lower <= upper, got {lower} and {upper}')

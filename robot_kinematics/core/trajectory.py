@@ -1,0 +1,143 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Straight-line tool paths of the 3-link arm (paper section 3.2, SPEC 3).
+
+Units: m, s, rad. The tool moves from ``P1`` to ``P2`` along
+``p(t) = P1 + s(t) (P2 - P1) / L`` with ``L = |P2 - P1|`` and a speed
+profile that starts and ends at rest. Every profile is a fixed shape in
+normalised time ``tau = t / T``: ``s = L sigma(tau)``, so the duration is
+``T = k L / v_peak`` with ``k = max sigma'``. Doubling the speed halves
+``T``, doubles every velocity and quadruples every acceleration at the same
+``tau``, which is what makes SPEC 3's factor-4 law exact.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from robot_kinematics.core import arm3
+from robot_kinematics.core.models import ThreeLinkArm
+from robot_kinematics.core.validation import finite_array, SampleError
+
+PROFILES = ('quintic', 'trapezoid')
+"""``quintic``: minimum jerk, ``sigma = 10 tau^3 - 15 tau^4 + 6 tau^5``.
+``trapezoid``: constant acceleration for a quarter of the time, cruise at the
+peak speed, constant deceleration for the last quarter."""
+
+TRAPEZOID_RAMP = 0.25
+"""Fraction of the duration spent accelerating (and again decelerating)."""
+
+
+def profile_shape(profile: str, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    """
+    Normalised path position ``sigma(tau)`` and its first two derivatives.
+
+    Returns ``sigma, sigma', sigma''`` (arrays like ``tau``) and the peak
+    ``max sigma'``. ``sigma(0) = 0``, ``sigma(1) = 1``, ``sigma'(0) = sigma'(1) = 0``.
+    """
+    if profile == 'quintic':
+        sigma = tau ** 3 * (10.0 - 15.0 * tau + 6.0 * tau ** 2)
+        rate = 30.0 * tau ** 2 * (1.0 - tau) ** 2
+        curvature = 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau)
+        return sigma, rate, curvature, 15.0 / 8.0
+    if profile == 'trapezoid':
+        ramp = TRAPEZOID_RAMP
+        peak = 1.0 / (1.0 - ramp)
+        accel = peak / ramp
+        rising, falling = tau < ramp, tau > 1.0 - ramp
+        left = 1.0 - tau
+        sigma = np.where(rising, 0.5 * accel * tau ** 2,
+                         np.where(falling, 1.0 - 0.5 * accel * left ** 2,
+                                  peak * (tau - 0.5 * ramp)))
+        rate = np.where(rising, accel * tau, np.where(falling, accel * left, peak))
+        curvature = np.where(rising, accel, np.where(falling, -accel, 0.0))
+        return sigma, rate, curvature, peak
+    raise ValueError(f'profile must be one of {PROFILES}, got {profile!r}')
+
+
+@dataclass(frozen=True)
+class LineTrajectory:
+    """
+    A sampled straight-line move.
+
+    Attributes
+    ----------
+    time : numpy.ndarray, shape (N,)
+        Sample times from the start, s.
+    position, velocity, acceleration : numpy.ndarray, shape (N, 3)
+        Tool position (m), velocity (m/s), acceleration (m/s^2), base frame.
+    q, qd, qdd : numpy.ndarray, shape (N, 3)
+        Joint angles (rad), velocities (rad/s), accelerations (rad/s^2).
+    """
+
+    time: np.ndarray
+    position: np.ndarray
+    velocity: np.ndarray
+    acceleration: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+
+
+def move_duration(start: npt.ArrayLike, end: npt.ArrayLike, peak_speed: float,
+                  profile: str = 'quintic') -> float:
+    """
+    Duration of the move, ``T = max sigma' |end - start| / peak_speed``, in s.
+
+    Raises ``ValueError`` when the points coincide or the speed is not > 0.
+    """
+    start = finite_array(start, 'start', (3,))
+    end = finite_array(end, 'end', (3,))
+    length = float(np.linalg.norm(end - start))
+    if length == 0.0:
+        raise ValueError('start and end must differ')
+    if not (np.isfinite(peak_speed) and peak_speed > 0.0):
+        raise ValueError(f'peak_speed must be a finite speed > 0 m/s, got {peak_speed}')
+    return profile_shape(profile, np.zeros(1))[3] * length / peak_speed
+
+
+def straight_line(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
+                  peak_speed: float, period: float, profile: str = 'quintic',
+                  elbow: str = 'up') -> LineTrajectory:
+    """
+    Sample the straight-line move from ``start`` to ``end``.
+
+    Parameters
+    ----------
+    start, end : array_like, shape (3,)
+        Tool positions, m, base frame.
+    peak_speed : float
+        Highest tool speed along the path, m/s.
+    period : float
+        Sample period, s; the last sample is at the end time even when the
+        duration is not a multiple of the period.
+    profile : {'quintic', 'trapezoid'}
+    elbow : {'up', 'down'}
+
+    Raises
+    ------
+    ValueError
+        For a bad parameter, a path leaving the workspace or crossing a
+        singularity, naming the first bad sample.
+    """
+    duration = move_duration(start, end, peak_speed, profile)
+    start, end = np.asarray(start, dtype=np.float64), np.asarray(end, dtype=np.float64)
+    length = float(np.linalg.norm(end - start))
+    if not (np.isfinite(period) and 0.0 < period <= duration):
+        raise ValueError(f'period must be in (0, {duration:g}] s (the duration), got {period}')
+    n_steps = int(np.ceil(duration / period - 1e-9))
+    time = np.minimum(np.arange(n_steps + 1) * period, duration)
+    sigma, rate, curvature, _ = profile_shape(profile, time / duration)
+    direction = (end - start) / length
+    position = start + (length * sigma)[:, None] * direction
+    velocity = (length / duration * rate)[:, None] * direction
+    acceleration = (length / duration ** 2 * curvature)[:, None] * direction
+    try:
+        q = arm3.joint_angles(arm, position, elbow)
+        qd, qdd = arm3.joint_rates(arm, q, velocity, acceleration)
+    except SampleError as error:
+        raise SampleError(error.index, f'the path leaves the usable workspace at '
+                          f't = {time[error.index]:g} s: {error}') from None
+    return LineTrajectory(time, position, velocity, acceleration, q, qd, qdd)

@@ -1,0 +1,47 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Checks for arrays entering the core.
+
+Every public core function passes its inputs through these helpers, so a bad
+shape or a NaN fails at the door with a ``ValueError`` that names it.
+"""
+
+import numpy as np
+import numpy.typing as npt
+
+
+def finite_array(value: npt.ArrayLike, name: str, last_shape: tuple[int, ...]) -> np.ndarray:
+    """
+    Return ``value`` as a float64 array whose trailing axes are ``last_shape``.
+
+    Raises ``ValueError`` naming ``name`` when the shape is wrong or an entry
+    is NaN or infinite.
+    """
+    array = np.asarray(value, dtype=np.float64)
+    n_last = len(last_shape)
+    if array.ndim < n_last or array.shape[array.ndim - n_last:] != last_shape:
+        wanted = ', '.join(str(n) for n in last_shape)
+        raise ValueError(f'{name} must have shape (..., {wanted}), got {array.shape}')
+    if not np.isfinite(array).all():
+        raise ValueError(f'{name} contains NaN or infinite values')
+    return array
+
+
+def batch(array: np.ndarray, n_last: int) -> tuple[np.ndarray, tuple[int, ...]]:
+    """Flatten the leading axes of ``array`` to one; also return their shape."""
+    lead = array.shape[:array.ndim - n_last]
+    return array.reshape((-1,) + array.shape[array.ndim - n_last:]), lead
+
+
+class SampleError(ValueError):
+    """A ``ValueError`` about one sample of a batch; ``index`` says which."""
+
+    def __init__(self, index: int, message: str):
+        super().__init__(message)
+        self.index = index
+
+
+def first_bad(bad: np.ndarray) -> int | None:
+    """Index of the first True entry of ``bad``, or None."""
+    return int(np.argmax(bad)) if bad.any() else None

@@ -1,0 +1,63 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+The paper's two experiments, as data (no printing, no ROS).
+
+Table 1: a 6-link configuration through forward kinematics, then the four
+inverse-kinematics solutions. Section 3.2: the joint-2 torque terms of the
+3-link arm's straight-line move at two peak tool speeds. Units: SI.
+"""
+
+import numpy as np
+
+from robot_kinematics.core.dh import forward_kinematics
+from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
+from robot_kinematics.core.ik6 import IKSolutions, solve_ik
+from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
+from robot_kinematics.core.trajectory import move_duration, straight_line
+
+TABLE1_Q_DEG = (10.0, 45.0, -60.0, -30.0, 45.0, 30.0)
+"""The configuration the paper's Table 1 starts from, deg."""
+
+LINE_START = (0.4, -0.25, 0.0)
+LINE_END = (0.4, 0.25, 0.5)
+"""The straight line of section 3.2, m."""
+
+PEAK_SPEEDS = (0.5, 1.0)
+"""The two peak tool speeds of section 3.2, m/s."""
+
+SAMPLES_PER_MOVE = 400
+"""Sample intervals per move, the same at every speed so the samples share tau."""
+
+
+def table1(arm: SixLinkArm = SixLinkArm()) -> tuple[np.ndarray, IKSolutions]:
+    """Return the Table 1 pose ``T_base_tool`` and its four solutions."""
+    pose = forward_kinematics(arm.chain, np.radians(TABLE1_Q_DEG))
+    return pose, solve_ik(arm, pose)
+
+
+def joint_torque_peaks(arm: ThreeLinkArm = ThreeLinkArm(), speeds=PEAK_SPEEDS, joint: int = 1,
+                       profile: str = 'quintic', elbow: str = 'up') -> list[dict]:
+    """
+    Peak magnitude of each torque term of one joint over the paper's move.
+
+    Parameters
+    ----------
+    joint : int
+        Zero-based joint index; 1 is the paper's joint 2.
+
+    Returns
+    -------
+    list of dict
+        Per speed: ``peak_speed`` (m/s), ``duration`` (s) and ``peaks``, a dict
+        from term name (and ``total``) to ``max_t |tau(t)|`` in N m.
+    """
+    summary = []
+    for speed in speeds:
+        period = move_duration(LINE_START, LINE_END, speed, profile) / SAMPLES_PER_MOVE
+        move = straight_line(arm, LINE_START, LINE_END, speed, period, profile, elbow)
+        terms = joint_torque_terms(arm, move.q, move.qd, move.qdd)
+        peaks = {name: float(np.abs(getattr(terms, name)[:, joint]).max()) for name in TERM_NAMES}
+        peaks['total'] = float(np.abs(terms.total[:, joint]).max())
+        summary.append({'peak_speed': speed, 'duration': float(move.time[-1]), 'peaks': peaks})
+    return summary

@@ -1,0 +1,163 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""Closed-form IK of the 6-link arm: round trips, Table 1, singular cases."""
+
+import numpy as np
+import pytest
+
+from robot_kinematics.core.angles import wrap_to_pi
+from robot_kinematics.core.dh import forward_kinematics
+from robot_kinematics.core.ik6 import CONFIGURATIONS, IKStatus, rank_by_seed, solve_ik
+from robot_kinematics.core.models import SixLinkArm
+from robot_kinematics.core.rotations import pose_matrices
+
+
+def angle_gap(q, q_ref):
+    return np.abs(wrap_to_pi(np.asarray(q) - q_ref)).max(axis=-1)
+
+
+def test_valid_solutions_reproduce_the_pose_and_contain_the_original(rng, arm6):
+    q = rng.uniform(-np.pi, np.pi, (5000, 6))
+    poses = forward_kinematics(arm6.chain, q)
+    paper_family, flipped = solve_ik(arm6, poses), solve_ik(arm6, poses, wrist_flip=True)
+    for solutions in (paper_family, flipped):
+        assert np.isfinite(solutions.q).all()
+        fk = forward_kinematics(arm6.chain, solutions.q[solutions.valid])
+        goal = np.broadcast_to(poses[:, None], solutions.q.shape[:2] + (4, 4))[solutions.valid]
+        np.testing.assert_allclose(fk[:, :3, 3], goal[:, :3, 3], rtol=0, atol=1e-9)
+        np.testing.assert_allclose(fk[:, :3, :3], goal[:, :3, :3], rtol=0, atol=1e-9)
+        assert solutions.position_error[solutions.valid].max() < 1e-9
+        assert solutions.orientation_error[solutions.valid].max() < 1e-9
+    # The paper's family holds configurations with sin(theta5) > 0, the flipped one the rest.
+    in_paper_family = np.sin(q[:, 4]) > 0
+    gap = np.where(in_paper_family, angle_gap(paper_family.q, q[:, None]).min(axis=1),
+                   angle_gap(flipped.q, q[:, None]).min(axis=1))
+    assert gap.max() < 1e-8
+
+
+def test_the_residuals_measure_a_wrong_solution(arm6):
+    pose = forward_kinematics(arm6.chain, np.radians([10, 45, -60, -30, 45, 30]))
+    shifted = pose.copy()
+    shifted[:3, 3] += (0.0, 0.0, 1e-3)
+    solutions = solve_ik(arm6, pose)
+    moved = solve_ik(arm6, shifted)
+    assert solutions.position_error.max() < 1e-12
+    assert np.all(moved.position_error < 1e-12)  # a shifted pose is still reachable
+    # A rotation off by 1 mrad about z: the residual of the old solution is 1 mrad.
+    c, s = np.cos(1e-3), np.sin(1e-3)
+    turned = pose @ np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+    fk_of_old = forward_kinematics(arm6.chain, solutions.q)
+    chord = np.linalg.norm(fk_of_old[:, :3, :3] - turned[:3, :3], axis=(1, 2))
+    np.testing.assert_allclose(2 * np.arcsin(chord / (2 * np.sqrt(2))), 1e-3, rtol=1e-9)
+
+
+def test_table1_angle_relations():
+    """Paper Table 1, with result 4's theta2 corrected (printed -135 deg, FK says -165 deg)."""
+    arm = SixLinkArm()
+    q_deg = np.array([10.0, 45.0, -60.0, -30.0, 45.0, 30.0])
+    pose = forward_kinematics(arm.chain, np.radians(q_deg))
+    solutions = solve_ik(arm, pose)
+    expected_deg = np.array([
+        [10, 45, -60, -30, 45, 30],
+        [10, -15, 60, -90, 45, 30],
+        [-170, 135, 60, 30, 135, -150],  # the paper prints theta5 -225, theta6 210 (unwrapped)
+        [-170, -165, -60, 90, 135, -150],
+    ])
+    np.testing.assert_allclose(np.degrees(solutions.q), expected_deg, atol=1e-10)
+    assert solutions.valid.all()
+    assert CONFIGURATIONS[0] == 'front_elbow_up'
+    # The printed result 4 does not reproduce the pose: theta2 + theta3 + theta4 is wrong.
+    printed_result4 = np.radians([-170, -135, -60, 90, -225, 210])
+    printed_pose = forward_kinematics(arm.chain, printed_result4)
+    assert np.linalg.norm(printed_pose[:3, 3] - pose[:3, 3]) > 1e-2
+
+
+def test_raw_branch_values_differ_from_wrapped_by_whole_turns(rng, arm6):
+    poses = forward_kinematics(arm6.chain, rng.uniform(-np.pi, np.pi, (500, 6)))
+    raw, wrapped = solve_ik(arm6, poses, wrap=False), solve_ik(arm6, poses)
+    turns = (raw.q - wrapped.q) / (2 * np.pi)
+    np.testing.assert_allclose(turns, np.round(turns), atol=1e-12)
+    assert (np.abs(wrapped.q) <= np.pi).all()
+    assert (np.abs(raw.q) > np.pi).any()
+    np.testing.assert_array_equal(raw.status, wrapped.status)
+
+
+def test_wrist_singularity_is_flagged_not_nan(arm6):
+    q = np.radians([20.0, 30.0, -40.0, 10.0, 0.0, 25.0])  # theta5 = 0: a normal to the arm plane
+    pose = forward_kinematics(arm6.chain, q)
+    solutions = solve_ik(arm6, pose)
+    assert np.isfinite(solutions.q).all()
+    assert (solutions.status == IKStatus.WRIST_SINGULAR).all()
+    assert solutions.position_error.max() < 1e-12
+    assert solutions.orientation_error.max() < 1e-12
+    np.testing.assert_array_equal(solve_ik(arm6, pose).q, solutions.q)  # deterministic
+
+
+def test_shoulder_singularity_is_flagged_not_nan(arm6):
+    # Approach a = (sin 0.4, 0, cos 0.4) (0.4 rad about y); wrist point P5 = (0, 0, 0.6).
+    approach = np.array([np.sin(0.4), 0.0, np.cos(0.4)])
+    pose = pose_matrices([0.0, 0.0, 0.6] + arm6.le * approach, [0.0, np.sin(0.2), 0.0, np.cos(0.2)])
+    solutions = solve_ik(arm6, pose)
+    assert np.isfinite(solutions.q).all()
+    assert (solutions.status == IKStatus.SHOULDER_SINGULAR).all()
+    assert solutions.position_error.max() < 1e-12
+    assert solutions.orientation_error.max() < 1e-12
+
+
+def test_stretched_elbow_is_flagged_and_both_branches_merge(arm6):
+    q = np.radians([30.0, 20.0, 0.0, -50.0, 60.0, 10.0])
+    solutions = solve_ik(arm6, forward_kinematics(arm6.chain, q))
+    assert (solutions.status == IKStatus.ELBOW_SINGULAR).all()
+    np.testing.assert_allclose(solutions.q[0], solutions.q[1], atol=1e-6)
+    assert solutions.position_error.max() < 1e-9
+
+
+def test_out_of_reach_gets_the_nearest_stretch_and_its_error(arm6):
+    pose = np.eye(4)
+    pose[:3, :3] = [[0, 0, 1], [0, 1, 0], [-1, 0, 0]]  # approach along x
+    pose[:3, 3] = [2.0, 0.0, arm6.l1]
+    solutions = solve_ik(arm6, pose)
+    assert np.isfinite(solutions.q).all()
+    assert (solutions.status == IKStatus.OUT_OF_REACH).all()
+    assert not solutions.valid.any()
+    # Reach of the wrist from the shoulder is l2 + l3 + l4; the tool sits le further along x.
+    gap = 2.0 - (arm6.l2 + arm6.l3 + arm6.l4 + arm6.le)
+    np.testing.assert_allclose(solutions.position_error[:2], gap, rtol=1e-12)
+
+
+def test_joint_limits_mark_solutions_outside_them(rng):
+    limited = SixLinkArm(lower=(-np.pi / 2,) + (-np.pi,) * 5, upper=(np.pi / 2,) + (np.pi,) * 5)
+    q = np.radians([10.0, 45.0, -60.0, -30.0, 45.0, 30.0])
+    solutions = solve_ik(limited, forward_kinematics(limited.chain, q))
+    assert solutions.valid.tolist() == [True, True, False, False]
+    assert (solutions.status[2:] == IKStatus.JOINT_LIMIT).all()
+
+
+def test_rank_by_seed_puts_the_nearest_valid_solution_first(rng, arm6):
+    q = rng.uniform(-np.pi, np.pi, (300, 6))
+    q[:, 4] = np.abs(q[:, 4])  # the paper's family
+    solutions = solve_ik(arm6, forward_kinematics(arm6.chain, q))
+    order = rank_by_seed(solutions, q + rng.normal(0, 1e-3, q.shape))
+    nearest = np.take_along_axis(solutions.q, order[:, :1, None], axis=1)[:, 0]
+    regular = solutions.valid.all(axis=1)
+    assert angle_gap(nearest[regular], q[regular]).max() < 1e-2
+
+
+@pytest.mark.parametrize('bad, message', [
+    (np.diag([1.0, 1.0, -1.0, 1.0]), 'rigid'),
+    (np.diag([2.0, 1.0, 1.0, 1.0]), 'rigid'),
+    (np.full((4, 4), np.nan), 'NaN'),
+    (np.eye(3), r'shape \(\.\.\., 4, 4\)'),
+])
+def test_bad_poses_are_rejected_with_a_reason(arm6, bad, message):
+    with pytest.raises(ValueError, match=message):
+        solve_ik(arm6, bad)
+
+
+def test_batches_keep_their_leading_shape(rng, arm6):
+    poses = forward_kinematics(arm6.chain, rng.uniform(-np.pi, np.pi, (2, 5, 6)))
+    solutions = solve_ik(arm6, poses)
+    assert solutions.q.shape == (2, 5, 4, 6)
+    assert solutions.status.shape == (2, 5, 4)
+    single = solve_ik(arm6, poses[1, 3])
+    np.testing.assert_array_equal(single.q, solutions.q[1, 3])
