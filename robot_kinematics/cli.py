@@ -5,7 +5,8 @@ The ``robot-kinematics`` command line: fk, ik, trajectory, torques, experiment.
 
 Angles are radians unless a flag says ``-deg``; tables label their units and
 ``--json`` prints SI values under self-describing keys (README, "JSON output").
-Bad input exits with status 2 and one line on stderr.
+Bad input exits with status 2 and one line on stderr; a pose with no valid
+IK solution exits with status 1 (with --json its solutions are still printed).
 """
 
 import argparse
@@ -21,6 +22,14 @@ from robot_kinematics.core.ik6 import CONFIGURATIONS, IKStatus, rank_by_seed, so
 from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
 from robot_kinematics.core.rotations import pose_matrices, quaternions_from_matrices
 from robot_kinematics.core.trajectory import PROFILES, straight_line
+
+
+class NoSolution(ValueError):
+    """The pose has no valid solution; ``result`` is still printed with --json."""
+
+    def __init__(self, message: str, result):
+        super().__init__(message)
+        self.result = result
 
 
 class _Parser(argparse.ArgumentParser):
@@ -101,6 +110,9 @@ def _ik(args):
          'position_error_m': float(solutions.position_error[i]),
          'orientation_error_rad': float(solutions.orientation_error[i])}
         for i, label in enumerate(CONFIGURATIONS)], 'nearest': nearest}
+    if not solutions.valid.any():
+        reason = IKStatus(solutions.status.max()).name.lower()
+        raise NoSolution(f'no valid solution ({reason})', result if args.json else None)
     if args.json:
         return result
     return _solutions_table(result)
@@ -219,16 +231,22 @@ COMMANDS = {'fk': _fk, 'ik': _ik, 'trajectory': _trajectory, 'torques': _torques
 def main(argv=None) -> int:
     """Run ``robot-kinematics``; return the exit status."""
     args = build_parser().parse_args(argv)
+    status = 0
     try:
         result = COMMANDS[args.command](args)
+    except NoSolution as error:
+        print(f'robot-kinematics {args.command}: {error}', file=sys.stderr)
+        result, status = error.result, 1
     except ValueError as error:
         print(f'robot-kinematics {args.command}: error: {error}', file=sys.stderr)
         return 2
+    if result is None:
+        return status
     try:
         print(json.dumps(result) if args.json else result)
     except BrokenPipeError:
         sys.stderr.close()  # the reader (head, less) left early; that is not an error
-    return 0
+    return status
 
 
 if __name__ == '__main__':

@@ -1,0 +1,39 @@
+# Parameters of the robot_kinematics nodes (ROS 2 params-file form).
+# Units: m, rad, s, kg, kg m^2, m/s^2 (REP 103); frames follow REP 105.
+ik_service_node:
+  ros__parameters:
+    base_frame: base_link          # requests in another frame are refused
+    tool_frame: tool0
+    joint_names: [joint_1, joint_2, joint_3, joint_4, joint_5, joint_6]
+    # 6-link DH lengths, m (SPEC 1; the paper prints none, l2 == l3 for Table 1)
+    l1: 0.35                       # shoulder height above the base
+    l2: 0.25                       # upper arm
+    l3: 0.25                       # forearm
+    l4: 0.10                       # joint 4 to the wrist point
+    le: 0.10                       # wrist point to the tool point
+    # Joint limits, rad; empty lists mean no limits.
+    lower_limits: []
+    upper_limits: []
+    wrap_angles: true              # (-pi, pi]; false keeps the raw branch values
+    wrist_flip: false              # true: the four solutions with sin(theta5) <= 0
+
+trajectory_node:
+  ros__parameters:
+    base_frame: base_link
+    joint_names: [joint_1, joint_2, joint_3]
+    lengths: [0.0, 0.4, 0.336]     # l1 (shoulder height), l2, l3, m; paper Table 2
+    start: [0.4, -0.25, 0.0]       # P1, m, base frame
+    end: [0.4, 0.25, 0.5]          # P2, m, base frame
+    peak_speed: 0.5                # m/s
+    profile: quintic               # quintic | trapezoid
+    period: 0.01                   # sample period, s
+    elbow: up                      # up (theta3 <= 0) | down
+
+dynamics_node:
+  ros__parameters:
+    joint_names: [joint_1, joint_2, joint_3]
+    lengths: [0.0, 0.4, 0.336]                       # m; paper Table 2
+    masses: [20.0, 6.6, 7.5]                         # kg, point masses at the link ends
+    actuator_inertias: [5.654609, 2.004699, 0.8237586]  # kg m^2
+    gravity: 9.81                                    # m/s^2 along -z
+    playback_rate: 0.0             # 0: as fast as possible; 1: real time; 2: twice as fast

@@ -1,0 +1,84 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""The robot-kinematics command line, run as a user runs it."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from robot_kinematics.core.dh import forward_kinematics
+from robot_kinematics.core.models import SixLinkArm
+
+
+def run(*args):
+    return subprocess.run([sys.executable, '-m', 'robot_kinematics', *args],
+                          capture_output=True, text=True, timeout=60)
+
+
+def run_json(*args):
+    done = run(*args, '--json')
+    assert done.returncode == 0, done.stderr
+    return json.loads(done.stdout)
+
+
+def test_fk_json_matches_the_dh_product():
+    q = np.radians([10, 45, -60, -30, 45, 30])
+    result = run_json('fk', '--joints-deg', *map(str, np.degrees(q)))
+    np.testing.assert_allclose(result['matrix'], forward_kinematics(SixLinkArm().chain, q),
+                               atol=1e-15)
+
+
+def test_ik_from_a_pose_returns_the_original_among_four():
+    pose = run_json('fk', '--joints-deg', '10', '45', '-60', '-30', '45', '30')
+    result = run_json('ik', '--position', *map(str, pose['position_m']),
+                      '--quaternion', *map(repr, pose['quaternion_xyzw']),
+                      '--seed-deg', '9', '44', '-59', '-30', '45', '30')
+    assert [s['configuration'] for s in result['solutions']] == [
+        'front_elbow_up', 'front_elbow_down', 'back_elbow_up', 'back_elbow_down']
+    assert all(s['valid'] and s['position_error_m'] < 1e-9 for s in result['solutions'])
+    assert result['nearest'] == 0
+    np.testing.assert_allclose(result['solutions'][0]['q_rad'],
+                               np.radians([10, 45, -60, -30, 45, 30]), atol=1e-9)
+
+
+def test_tables_label_degrees():
+    done = run('ik', '--joints-deg', '10', '45', '-60', '-30', '45', '30')
+    assert done.returncode == 0 and 'theta1 (deg)' in done.stdout
+
+
+def test_trajectory_and_torques_json_keys():
+    move = run_json('trajectory', '--speed', '1.0', '--period', '0.05')
+    assert set(move) == {'time_s', 'position_m', 'velocity_m_s', 'acceleration_m_s2', 'q_rad',
+                         'qd_rad_s', 'qdd_rad_s2'}
+    torques = run_json('torques', '--speed', '1.0', '--period', '0.05')
+    assert set(torques['terms_n_m']) == {'effective_inertia', 'coupling_inertia',
+                                         'actuator_inertia', 'centripetal', 'coriolis', 'gravity'}
+    total = sum(np.array(v) for v in torques['terms_n_m'].values())
+    np.testing.assert_allclose(total, torques['total_n_m'], atol=1e-12)
+
+
+def test_experiment_reports_the_factor_four():
+    result = run_json('experiment')
+    slow, fast = result['joint2_torque_peaks']
+    assert fast['peaks']['coriolis'] / slow['peaks']['coriolis'] == pytest.approx(4, rel=1e-9)
+    assert all(s['valid'] for s in result['table1']['solutions'])
+
+
+@pytest.mark.parametrize('args, status, message', [
+    (('ik', '--position', '0.3', 'nan', '0.3', '--quaternion', '0', '0', '0', '1'), 2, 'NaN'),
+    (('ik', '--position', '0.3', '0', '0.3', '--quaternion', '0', '0', '0', '0'), 2, 'norm 0'),
+    (('fk', '--joints', '1', '2'), 2, 'expected 6 arguments'),
+    (('ik', '--position', '3', '0', '0.3', '--quaternion', '0', '0', '0', '1'), 1,
+     'no valid solution (out_of_reach)'),
+    (('trajectory', '--end', '0.4', '0.25', '0.9'), 2, 'leaves the usable workspace'),
+    (('torques', '--speed', '-1'), 2, 'peak_speed'),
+])
+def test_bad_input_exits_non_zero_with_one_line(args, status, message):
+    done = run(*args)
+    assert done.returncode == status
+    assert message in done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1
+    assert 'Traceback' not in done.stderr

@@ -1,0 +1,42 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""Package metadata and shipped parameters agree with the code."""
+
+import pathlib
+import re
+import xml.etree.ElementTree as ET
+
+import yaml
+
+import robot_kinematics
+from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+
+def test_one_version_everywhere():
+    xml_version = ET.parse(ROOT / 'package.xml').getroot().findtext('version')
+    setup_version = re.search(r"version='([^']+)'", (ROOT / 'setup.py').read_text()).group(1)
+    assert xml_version == setup_version == robot_kinematics.__version__
+    assert f'{xml_version} (' in (ROOT / 'CHANGELOG.rst').read_text()
+
+
+def test_params_file_holds_the_model_defaults():
+    params = yaml.safe_load((ROOT / 'config' / 'robot_kinematics.yaml').read_text())
+    ik = params['ik_service_node']['ros__parameters']
+    arm6 = SixLinkArm()
+    assert [ik[k] for k in ('l1', 'l2', 'l3', 'l4', 'le')] == [arm6.l1, arm6.l2, arm6.l3,
+                                                               arm6.l4, arm6.le]
+    arm3 = ThreeLinkArm()
+    dynamics = params['dynamics_node']['ros__parameters']
+    assert tuple(dynamics['lengths']) == arm3.lengths
+    assert tuple(dynamics['masses']) == arm3.masses
+    assert tuple(dynamics['actuator_inertias']) == arm3.actuator_inertias
+    assert dynamics['gravity'] == arm3.gravity
+    assert params['trajectory_node']['ros__parameters']['lengths'] == dynamics['lengths']
+
+
+def test_core_imports_no_ros():
+    for path in (ROOT / 'robot_kinematics' / 'core').glob('*.py'):
+        source = path.read_text()
+        assert not re.search(r'^\s*(import|from)\s+(rclpy|\w+_msgs)', source, re.M), path

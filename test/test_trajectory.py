@@ -1,0 +1,88 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""Straight-line moves: geometry, rest at both ends, joint rates, the factor-4 law."""
+
+import numpy as np
+import pytest
+
+from robot_kinematics import paper
+from robot_kinematics.core.arm3 import tool_position
+from robot_kinematics.core.dynamics import joint_torque_terms
+from robot_kinematics.core.trajectory import move_duration, PROFILES, straight_line
+
+
+@pytest.mark.parametrize('profile', PROFILES)
+def test_move_is_straight_at_rest_at_both_ends_and_reaches_the_peak(arm3, profile):
+    move = straight_line(arm3, paper.LINE_START, paper.LINE_END, 0.5, 0.001, profile)
+    start, end = np.array(paper.LINE_START), np.array(paper.LINE_END)
+    np.testing.assert_allclose(move.position[[0, -1]], [start, end], atol=1e-12)
+    np.testing.assert_allclose(tool_position(arm3, move.q), move.position, atol=1e-12)
+    direction = (end - start) / np.linalg.norm(end - start)
+    off_line = np.cross(move.position - start, direction)
+    assert np.abs(off_line).max() < 1e-12
+    np.testing.assert_allclose(move.velocity[[0, -1]], 0.0, atol=1e-12)
+    speed = np.linalg.norm(move.velocity, axis=1)
+    assert speed.max() == pytest.approx(0.5, rel=1e-5)
+    assert np.all(np.diff(move.time) > 0)
+
+
+@pytest.mark.parametrize('profile', PROFILES)
+def test_joint_rates_are_the_time_derivatives_of_the_joint_angles(arm3, profile):
+    move = straight_line(arm3, paper.LINE_START, paper.LINE_END, 1.0, 1e-4, profile)
+    dt = np.diff(move.time)[:-1]
+    smooth = profile == 'quintic'  # the trapezoid's acceleration jumps at two instants
+    np.testing.assert_allclose((move.q[2:] - move.q[:-2])[:-1] / (2 * dt[:-1, None]),
+                               move.qd[1:-2], atol=2e-5 if smooth else 1e-3)
+    if smooth:
+        np.testing.assert_allclose((move.qd[2:] - move.qd[:-2])[:-1] / (2 * dt[:-1, None]),
+                                   move.qdd[1:-2], atol=1e-3)
+
+
+@pytest.mark.parametrize('profile', PROFILES)
+def test_doubling_the_speed_quadruples_inertia_and_velocity_terms_only(arm3, profile):
+    slow = straight_line(arm3, paper.LINE_START, paper.LINE_END, 0.5, 0.02, profile)
+    fast = straight_line(arm3, paper.LINE_START, paper.LINE_END, 1.0, 0.01, profile)
+    np.testing.assert_allclose(fast.time * 2, slow.time, rtol=1e-15)
+    slow_terms = joint_torque_terms(arm3, slow.q, slow.qd, slow.qdd)
+    fast_terms = joint_torque_terms(arm3, fast.q, fast.qd, fast.qdd)
+    for name in ('effective_inertia', 'coupling_inertia', 'actuator_inertia', 'centripetal',
+                 'coriolis'):
+        slow_term, fast_term = getattr(slow_terms, name), getattr(fast_terms, name)
+        scale = np.abs(fast_term).max()
+        np.testing.assert_allclose(fast_term, 4 * slow_term, rtol=0, atol=1e-9 * scale)
+    np.testing.assert_allclose(fast_terms.gravity, slow_terms.gravity, rtol=1e-12, atol=1e-12)
+
+
+def test_paper_findings_hold_at_both_speeds(arm3):
+    slow, fast = paper.joint_torque_peaks(arm3)
+    inertia = ('effective_inertia', 'coupling_inertia', 'actuator_inertia')
+    # 0.5 m/s: gravity dominates joint 2, inertia comes next.
+    assert slow['peaks']['gravity'] > 0.9 * slow['peaks']['total']
+    assert max(slow['peaks'][n] for n in inertia) > slow['peaks']['centripetal']
+    # Twice the speed, four times the inertial, centripetal and Coriolis terms.
+    for name in inertia + ('centripetal', 'coriolis'):
+        assert fast['peaks'][name] == pytest.approx(4 * slow['peaks'][name], rel=1e-9)
+    assert fast['peaks']['gravity'] == pytest.approx(slow['peaks']['gravity'], rel=1e-12)
+
+
+@pytest.mark.parametrize('kwargs, message', [
+    (dict(peak_speed=0.0), 'peak_speed'),
+    (dict(peak_speed=np.nan), 'peak_speed'),
+    (dict(end=paper.LINE_START), 'differ'),
+    (dict(period=-1.0), 'period'),
+    (dict(profile='sine'), 'profile'),
+    (dict(end=(0.4, 0.25, 0.9)), r'leaves the usable workspace at t = .* point \d+'),
+])
+def test_bad_moves_are_rejected_with_a_reason(arm3, kwargs, message):
+    args = dict(start=paper.LINE_START, end=paper.LINE_END, peak_speed=0.5, period=0.01)
+    args.update(kwargs)
+    with pytest.raises(ValueError, match=message):
+        straight_line(arm3, **args)
+
+
+def test_duration_follows_the_profile_peak():
+    length = np.linalg.norm(np.subtract(paper.LINE_END, paper.LINE_START))
+    assert move_duration(paper.LINE_START, paper.LINE_END, 0.5) == pytest.approx(
+        15 / 8 * length / 0.5)
+    assert move_duration(paper.LINE_START, paper.LINE_END, 0.5, 'trapezoid') == pytest.approx(
+        4 / 3 * length / 0.5)
