@@ -160,4 +160,22 @@ def test_batches_keep_their_leading_shape(rng, arm6):
     assert solutions.q.shape == (2, 5, 4, 6)
     assert solutions.status.shape == (2, 5, 4)
     single = solve_ik(arm6, poses[1, 3])
-    np.testing.assert_array_equal(single.q, solutions.q[1, 3])
+    np.testing.assert_allclose(single.q, solutions.q[1, 3], rtol=0, atol=1e-13)
+
+
+def test_single_pose_path_agrees_with_the_batch_path(rng, arm6):
+    """One pose runs on Python floats, batches on arrays: same formulas, same answers."""
+    q = rng.uniform(-np.pi, np.pi, (300, 6))
+    q[:3, 4] = 0.0  # wrist singular
+    q[3:6, 2] = 0.0  # elbow stretched
+    poses = forward_kinematics(arm6.chain, q)
+    poses[6:9, :3, 3] *= 5.0  # out of reach
+    for flip in (False, True):
+        for wrap in (False, True):
+            together = solve_ik(arm6, poses, wrap=wrap, wrist_flip=flip)
+            for k, pose in enumerate(poses):
+                alone = solve_ik(arm6, pose, wrap=wrap, wrist_flip=flip)
+                np.testing.assert_array_equal(alone.status, together.status[k])
+                np.testing.assert_allclose(alone.q, together.q[k], rtol=0, atol=1e-12)
+                np.testing.assert_allclose(alone.position_error, together.position_error[k],
+                                           rtol=0, atol=1e-12)

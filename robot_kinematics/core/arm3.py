@@ -18,6 +18,7 @@ and the tool velocity and acceleration are ``v = J qd`` and
 import numpy as np
 import numpy.typing as npt
 
+from robot_kinematics.core.backend import ARRAY
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.validation import finite_array, first_bad, SampleError
 
@@ -31,11 +32,8 @@ SINGULARITY_TOLERANCE = 1e-9
 def _trig(arm: ThreeLinkArm, q: np.ndarray):
     """Return ``c1, s1, rho, height`` and ``c23, s23`` for ``q`` of shape (N, 3)."""
     _, l2, l3 = arm.lengths
-    theta1, theta2, theta23 = q[:, 0], q[:, 1], q[:, 1] + q[:, 2]
-    c2, s2, c23, s23 = np.cos(theta2), np.sin(theta2), np.cos(theta23), np.sin(theta23)
-    rho = l2 * c2 + l3 * c23
-    height = l2 * s2 + l3 * s23
-    return np.cos(theta1), np.sin(theta1), rho, height, c23, s23
+    (c1, c2, c23), (s1, s2, s23) = ARRAY.cos_sin(np.stack([q[:, 0], q[:, 1], q[:, 1] + q[:, 2]]))
+    return c1, s1, l2 * c2 + l3 * c23, l2 * s2 + l3 * s23, c23, s23
 
 
 def tool_position(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:

@@ -15,11 +15,12 @@ are the tool's normal, orientation and approach vectors and its position,
 all in the base frame.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import numpy.typing as npt
 
+from robot_kinematics.core.backend import ARRAY
 from robot_kinematics.core.validation import batch, finite_array
 
 
@@ -36,12 +37,15 @@ class DHChain:
         Link twists about ``x_i``, in radians.
     joint_names : tuple of str
         One name per joint, in chain order.
+    twists : tuple of (float, float)
+        ``(cos alpha_i, sin alpha_i)``, derived; exact for multiples of 90 deg.
     """
 
     d: tuple[float, ...]
     a: tuple[float, ...]
     alpha: tuple[float, ...]
     joint_names: tuple[str, ...]
+    twists: tuple[tuple[float, float], ...] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
         n = len(self.joint_names)
@@ -50,6 +54,7 @@ class DHChain:
             if values.shape != (n,) or not np.isfinite(values).all():
                 raise ValueError(f'DH {field} must hold {n} finite numbers, got {values}')
             object.__setattr__(self, field, tuple(float(v) for v in values))
+        object.__setattr__(self, 'twists', tuple(_twist(alpha) for alpha in self.alpha))
 
     @property
     def n_joints(self) -> int:
@@ -81,46 +86,63 @@ def forward_kinematics(chain: DHChain, q: npt.ArrayLike) -> np.ndarray:
         Homogeneous transforms from the tool frame to the base frame.
     """
     q_rad, lead = batch(finite_array(q, 'q', (chain.n_joints,)), 1)
-    rotation, position = _compose(chain, q_rad.T)
+    x_axis, y_axis, z_axis, position = compose(chain, np.ascontiguousarray(q_rad.T))
     pose = np.zeros((q_rad.shape[0], 4, 4))
-    pose[:, :3, :3] = np.moveaxis(rotation, (0, 1), (-2, -1))
-    pose[:, :3, 3] = position.T
+    for column, vector in enumerate((x_axis, y_axis, z_axis, position)):
+        for row in range(3):
+            pose[:, row, column] = vector[row]
     pose[:, 3, 3] = 1.0
     return pose.reshape(lead + (4, 4))
 
 
-def _compose(chain: DHChain, q_rad: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def compose(chain: DHChain, q_columns, xp=ARRAY):
     """
-    Multiply the link transforms for joint angles ``q_rad`` of shape (n, M).
+    Multiply the link transforms, column by column.
 
-    Returns the rotation as an array ``R[row, column, sample]`` of shape
-    (3, 3, M) and the position, shape (3, M). Works on column vectors so that
-    each step is a handful of elementwise operations over the batch:
-    ``R Rz(theta) Rx(alpha)`` rotates the x, y columns by theta and then the
-    y, z columns by alpha; the origin moves by ``d z_{i-1} + a x_i``.
+    Parameters
+    ----------
+    chain : DHChain
+    q_columns : sequence of n_joints floats, or array of shape (n_joints, ...)
+        ``q_columns[i]`` holds joint i's angle (rad) of every sample.
+    xp : namespace
+        :data:`~robot_kinematics.core.backend.SCALAR` for floats,
+        :data:`~robot_kinematics.core.backend.ARRAY` for arrays.
+
+    Returns
+    -------
+    x_axis, y_axis, z_axis, position : tuple of three columns each
+        The columns of ``T_base_tool`` (``n, o, a, p``), component by component.
+
+    Notes
+    -----
+    ``R Rz(theta) Rx(alpha)`` rotates the x and y axes by theta and then the
+    y and z axes by alpha; the origin moves by ``d z_{i-1} + a x_i``. The
+    first link starts from the identity.
     """
-    n_samples = q_rad.shape[1]
-    x_axis = np.zeros((3, n_samples))
-    y_axis = np.zeros((3, n_samples))
-    z_axis = np.zeros((3, n_samples))
-    x_axis[0] = y_axis[1] = z_axis[2] = 1.0
-    position = np.zeros((3, n_samples))
-    cos_q, sin_q = np.cos(q_rad), np.sin(q_rad)
-    for i in range(chain.n_joints):
-        c, s = cos_q[i], sin_q[i]
-        x_new = c * x_axis + s * y_axis
-        y_rot = c * y_axis - s * x_axis
-        if chain.d[i]:
-            position += chain.d[i] * z_axis
-        if chain.a[i]:
-            position += chain.a[i] * x_new
-        cos_alpha, sin_alpha = _twist(chain.alpha[i])
-        if (cos_alpha, sin_alpha) == (1.0, 0.0):
-            y_axis = y_rot
-        elif cos_alpha == 0.0:
-            y_axis, z_axis = sin_alpha * z_axis, -sin_alpha * y_rot
+    cos_q, sin_q = xp.cos_sin_many(q_columns)
+    c, s = cos_q[0], sin_q[0]
+    zero = 0.0 * c
+    x0, x1, x2 = c, s, zero
+    y0, y1, y2 = -s, c, zero
+    z0, z1, z2 = zero, zero, zero + 1.0
+    p0, p1, p2 = chain.a[0] * c, chain.a[0] * s, zero + chain.d[0]
+    for i, (d, a, (cos_alpha, sin_alpha)) in enumerate(zip(chain.d, chain.a, chain.twists)):
+        if i:
+            c, s = cos_q[i], sin_q[i]
+            x0, x1, x2, y0, y1, y2 = (c * x0 + s * y0, c * x1 + s * y1, c * x2 + s * y2,
+                                      c * y0 - s * x0, c * y1 - s * x1, c * y2 - s * x2)
+            if d:
+                p0, p1, p2 = p0 + d * z0, p1 + d * z1, p2 + d * z2
+            if a:
+                p0, p1, p2 = p0 + a * x0, p1 + a * x1, p2 + a * x2
+        # Rotate y and z by alpha about x, with no arithmetic for 0 and 90 deg.
+        if sin_alpha == 0.0 and cos_alpha == 1.0:
+            continue
+        if sin_alpha == 1.0 and cos_alpha == 0.0:
+            y0, y1, y2, z0, z1, z2 = z0, z1, z2, -y0, -y1, -y2
         else:
-            y_axis, z_axis = (cos_alpha * y_rot + sin_alpha * z_axis,
-                              cos_alpha * z_axis - sin_alpha * y_rot)
-        x_axis = x_new
-    return np.stack([x_axis, y_axis, z_axis], axis=1), position
+            y0, y1, y2, z0, z1, z2 = (
+                cos_alpha * y0 + sin_alpha * z0, cos_alpha * y1 + sin_alpha * z1,
+                cos_alpha * y2 + sin_alpha * z2, cos_alpha * z0 - sin_alpha * y0,
+                cos_alpha * z1 - sin_alpha * y1, cos_alpha * z2 - sin_alpha * y2)
+    return (x0, x1, x2), (y0, y1, y2), (z0, z1, z2), (p0, p1, p2)

@@ -21,6 +21,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 import numpy.typing as npt
 
+from robot_kinematics.core.backend import ARRAY
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.validation import finite_array
 
@@ -75,9 +76,9 @@ def _coefficients(arm: ThreeLinkArm, q: np.ndarray) -> dict[str, np.ndarray]:
     """
     _, l2, l3 = arm.lengths
     _, m2, m3 = arm.masses
-    c2, s2 = np.cos(q[1]), np.sin(q[1])
-    c3, s3 = np.cos(q[2]), np.sin(q[2])
-    c23, s23 = np.cos(q[1] + q[2]), np.sin(q[1] + q[2])
+    c2, s2 = ARRAY.cos_sin(q[1])
+    c3, s3 = ARRAY.cos_sin(q[2])
+    c23, s23 = ARRAY.cos_sin(q[1] + q[2])
     l2c2 = l2 * c2
     rho = l2c2 + l3 * c23
     m3_l2_l3_s3 = (m3 * l2 * l3) * s3

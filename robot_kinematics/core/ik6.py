@@ -33,7 +33,8 @@ import numpy as np
 import numpy.typing as npt
 
 from robot_kinematics.core.angles import wrap_to_pi
-from robot_kinematics.core.dh import _compose
+from robot_kinematics.core.backend import ARRAY, SCALAR
+from robot_kinematics.core.dh import compose
 from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.validation import batch, finite_array, first_bad, SampleError
 
@@ -46,7 +47,7 @@ away from it. ``elbow_up`` is ``theta3 <= 0`` facing front and its mirror
 joint 4 is in front of the base axis). This is the order of the paper's Table 1.
 """
 
-BLOCK_SIZE = 8192
+BLOCK_SIZE = 2048
 """Poses solved per pass, so that the work arrays stay in the CPU cache."""
 
 RIGIDITY_TOLERANCE = 1e-6
@@ -102,7 +103,7 @@ def solve_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = True,
     Parameters
     ----------
     arm : SixLinkArm
-    T_base_tool : array_like, shape (..., 4, 4)
+    T_base_tool : array_like, shape (4, 4) or (..., 4, 4)
         Requested tool poses; the rotation must be orthonormal and right-handed.
     wrap : bool
         Wrap angles to (-pi, pi]; False keeps the raw branch values.
@@ -120,106 +121,164 @@ def solve_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = True,
         NaN: out of reach, the nearest stretched or folded elbow; shoulder
         singular, theta1 along the approach vector's horizontal part; wrist
         singular, link 4 pointing from the shoulder to the wrist point.
+
+    Raises
+    ------
+    SampleError
+        For a pose that is not a rigid transform, naming the first one.
     """
-    pose, lead = batch(finite_array(T_base_tool, 'T_base_tool', (4, 4)), 2)
-    _check_rigid(pose)
-    parts = [_solve_block(arm, pose[start:start + BLOCK_SIZE], wrap, wrist_flip, tolerance)
+    pose = finite_array(T_base_tool, 'T_base_tool', (4, 4))
+    options = (wrap, wrist_flip, tolerance)
+    if pose.ndim == 2:
+        return _solve_one(arm, pose, *options)
+    pose, lead = batch(pose, 2)
+    parts = [_solve_block(arm, pose[start:start + BLOCK_SIZE], *options)
              for start in range(0, pose.shape[0], BLOCK_SIZE)]
-    q, status, position_error, orientation_error = (
+    q, status, position_error, orientation_error, not_rigid = (
         np.concatenate(arrays) if len(parts) != 1 else arrays[0] for arrays in zip(*parts))
+    _raise_if_not_rigid(not_rigid)
     return IKSolutions(q.reshape(lead + (4, 6)), status.reshape(lead + (4,)),
                        position_error.reshape(lead + (4,)), orientation_error.reshape(lead + (4,)))
 
 
-def _check_rigid(pose: np.ndarray) -> None:
-    """Raise ``ValueError`` naming the first pose that is not a rigid transform."""
-    rotation = pose[:, :3, :3]
-    gram = np.einsum('nji,njk->nik', rotation, rotation)
-    deviation = np.abs(gram - np.eye(3)).max(axis=(1, 2), initial=0.0)
-    bad = (deviation > RIGIDITY_TOLERANCE) | (np.linalg.det(rotation) < 0.0)
-    bad |= np.abs(pose[:, 3] - (0.0, 0.0, 0.0, 1.0)).max(axis=1, initial=0.0) > 0.0
-    index = first_bad(bad)
+def _raise_if_not_rigid(not_rigid) -> None:
+    index = first_bad(np.atleast_1d(not_rigid))
     if index is not None:
         raise SampleError(index, f'pose {index} is not a rigid transform: its rotation must be '
-                         f'orthonormal and right-handed and its last row [0 0 0 1]')
+                          f'orthonormal and right-handed and its last row [0 0 0 1]')
 
 
-def _solve_block(arm: SixLinkArm, pose: np.ndarray, wrap: bool, wrist_flip: bool,
-                 tolerance: float):
-    (nx, _, ax, px), (ny, _, ay, py), (nz, _, az, pz) = np.moveaxis(pose[:, :3], 0, -1)
+def _solve_one(arm: SixLinkArm, pose: np.ndarray, wrap, wrist_flip, tolerance) -> IKSolutions:
+    """One pose on Python floats: no per-call array overhead."""
+    entries = pose.ravel().tolist()
+    columns = [entries[i::4][:3] for i in range(4)] + [entries[12:]]
+    _raise_if_not_rigid(_not_rigid(*columns))
+    solutions, flags = _four_solutions(arm, *columns[0:4:2], columns[3], wrist_flip, tolerance,
+                                       SCALAR)
+    q = np.array(solutions)
+    if wrap:
+        q = wrap_to_pi(q)
+    rows = q.tolist()
+    residuals = np.array([_residuals(arm, row, columns[:4], SCALAR) for row in rows])
+    status = np.array([_status(arm, row, *flags, SCALAR) for row in rows], dtype=np.int8)
+    return IKSolutions(q, status, residuals[:, 0], residuals[:, 1])
+
+
+def _solve_block(arm: SixLinkArm, pose: np.ndarray, wrap, wrist_flip, tolerance):
+    """A block of poses on arrays; the four solutions stacked as (4, M) columns."""
+    entries = np.ascontiguousarray(pose.reshape(-1, 16).T)
+    columns = [entries[i:12:4] for i in range(4)] + [entries[12:]]
+    not_rigid = _not_rigid(*columns)
+    solutions, flags = _four_solutions(arm, *columns[0:4:2], columns[3], wrist_flip, tolerance,
+                                       ARRAY)
+    q = np.empty((6, 4, pose.shape[0]))
+    for k, solution in enumerate(solutions):
+        q[:, k] = solution
+    if wrap:
+        q = wrap_to_pi(q)
+    status = np.broadcast_to(_status(arm, q, *flags, ARRAY), q.shape[1:]).astype(np.int8)
+    position_error, orientation_error = _residuals(arm, q, columns[:4], ARRAY)
+    return (np.moveaxis(q, 0, -1).transpose(1, 0, 2), status.T, position_error.T,
+            orientation_error.T, not_rigid)
+
+
+def _not_rigid(n, o, a, p, bottom):
+    """
+    True where a pose is not a rigid transform within :data:`RIGIDITY_TOLERANCE`.
+
+    ``n`` and ``o`` must be unit and orthogonal and ``a = n x o``, which also
+    makes the rotation right-handed; the last row must be ``[0 0 0 1]``.
+    """
+    (nx, ny, nz), (ox, oy, oz), (ax, ay, az) = n, o, a
+    deviations = (nx * nx + ny * ny + nz * nz - 1.0, ox * ox + oy * oy + oz * oz - 1.0,
+                  nx * ox + ny * oy + nz * oz, ny * oz - nz * oy - ax,
+                  nz * ox - nx * oz - ay, nx * oy - ny * ox - az)
+    bad = (bottom[0] != 0.0) | (bottom[1] != 0.0) | (bottom[2] != 0.0) | (bottom[3] != 1.0)
+    for deviation in deviations:
+        bad = bad | (abs(deviation) > RIGIDITY_TOLERANCE)
+    return bad
+
+
+def _four_solutions(arm: SixLinkArm, n, a, p, wrist_flip: bool, tolerance: float, xp):
+    """
+    The paper's procedure on columns of ``n``, ``a``, ``p``.
+
+    Returns the four solutions in :data:`CONFIGURATIONS` order, each a list of
+    six angle columns, and the flags ``(shoulder, wrist, elbow, out_of_reach)``.
+    """
+    (nx, ny, nz), (ax, ay, az), (px, py, pz) = n, a, p
     wrist_x, wrist_y, wrist_z = px - arm.le * ax, py - arm.le * ay, pz - arm.le * az
 
-    shoulder_singular = np.hypot(wrist_x, wrist_y) < tolerance
-    theta1 = np.where(shoulder_singular, np.arctan2(ay, ax), np.arctan2(wrist_y, wrist_x))
-    c1, s1 = np.cos(theta1), np.sin(theta1)
+    shoulder_singular = wrist_x * wrist_x + wrist_y * wrist_y < tolerance * tolerance
+    theta1 = xp.where(shoulder_singular, xp.atan2(ay, ax), xp.atan2(wrist_y, wrist_x))
+    c1, s1 = xp.cos_sin(theta1)
     # Arm-plane coordinates: r along x1 (horizontal, facing front), h up from
     # the shoulder, and the component along the plane's normal z1 = (s1, -c1, 0).
     wrist_r, wrist_h = wrist_x * c1 + wrist_y * s1, wrist_z - arm.l1
     a_r, a_n = ax * c1 + ay * s1, ax * s1 - ay * c1
     n_r, n_n = nx * c1 + ny * s1, nx * s1 - ny * c1
-    sin5 = np.hypot(a_r, az)
+    sin5 = xp.sqrt(a_r * a_r + az * az)
     wrist_singular = sin5 < tolerance
-    psi = np.where(wrist_singular, np.arctan2(wrist_h, wrist_r), np.arctan2(az, a_r))
+    psi = xp.where(wrist_singular, xp.atan2(wrist_h, wrist_r), xp.atan2(az, a_r))
     if wrist_flip:
-        psi, sin5 = np.where(wrist_singular, psi, psi + np.pi), -sin5
-    cos_psi, sin_psi = np.cos(psi), np.sin(psi)
+        psi, sin5 = xp.where(wrist_singular, psi, psi + np.pi), -sin5
+    cos_psi, sin_psi = xp.cos_sin(psi)
 
     joint4_r, joint4_h = wrist_r - arm.l4 * cos_psi, wrist_h - arm.l4 * sin_psi
-    cos3 = ((joint4_r ** 2 + joint4_h ** 2 - arm.l2 ** 2 - arm.l3 ** 2)
+    cos3 = ((joint4_r * joint4_r + joint4_h * joint4_h - (arm.l2 ** 2 + arm.l3 ** 2))
             / (2.0 * arm.l2 * arm.l3))
-    out_of_reach = np.abs(cos3) > 1.0 + tolerance
-    elbow_singular = 1.0 - np.abs(cos3) < tolerance
-    cos3 = np.clip(cos3, -1.0, 1.0)
-    theta3 = np.arccos(cos3)
-    beta = np.arctan2(arm.l3 * np.sin(theta3), arm.l2 + arm.l3 * cos3)
-    gamma = np.arctan2(joint4_h, joint4_r)
+    out_of_reach = abs(cos3) > 1.0 + tolerance
+    elbow_singular = 1.0 - abs(cos3) < tolerance
+    cos3 = xp.clip(cos3, -1.0, 1.0)
+    sin3 = xp.sqrt((1.0 - cos3) * (1.0 + cos3))
+    theta3 = xp.atan2(sin3, cos3)
+    beta = xp.atan2(arm.l3 * sin3, arm.l2 + arm.l3 * cos3)
+    gamma = xp.atan2(joint4_h, joint4_r)
 
-    theta5 = np.arctan2(sin5, -a_n)
     cos5 = -a_n
+    theta5 = xp.atan2(sin5, cos5)
     # x5 = c5 x4 + s5 z1 and y5 = x4 x z1, with x4 = (cos_psi c1, cos_psi s1, sin_psi).
-    theta6 = np.arctan2(sin_psi * n_r - cos_psi * nz,
-                        cos5 * (cos_psi * n_r + sin_psi * nz) + sin5 * n_n)
+    theta6 = xp.atan2(sin_psi * n_r - cos_psi * nz,
+                      cos5 * (cos_psi * n_r + sin_psi * nz) + sin5 * n_n)
 
-    n_poses = pose.shape[0]
-    q = np.empty((n_poses, 4, 6))
-    q[:, 0, 0] = q[:, 1, 0] = theta1
-    q[:, 0, 1], q[:, 0, 2] = gamma + beta, -theta3
-    q[:, 1, 1], q[:, 1, 2] = gamma - beta, theta3
-    q[:, :2, 3] = psi[:, None] - q[:, :2, 1] - q[:, :2, 2]
-    q[:, :2, 4] = theta5[:, None]
-    q[:, :2, 5] = theta6[:, None]
-    q[:, 2:] = q[:, :2] * (1.0, -1.0, -1.0, -1.0, -1.0, 1.0) + (np.pi, np.pi, 0.0, 0.0, np.pi, np.pi)
-    if wrap:
-        q = wrap_to_pi(q)
-
-    status = np.zeros((n_poses, 4), dtype=np.int8)
-    for flag, code in ((elbow_singular, IKStatus.ELBOW_SINGULAR),
-                       (wrist_singular, IKStatus.WRIST_SINGULAR),
-                       (shoulder_singular, IKStatus.SHOULDER_SINGULAR)):
-        status[flag] = code
-    beyond_limits = ((q < arm.lower) | (q > arm.upper)).any(axis=2)
-    status[beyond_limits] = IKStatus.JOINT_LIMIT
-    status[out_of_reach] = IKStatus.OUT_OF_REACH
-
-    position_error, orientation_error = _residuals(arm, q.reshape(-1, 6), pose)
-    return q, status, position_error.reshape(n_poses, 4), orientation_error.reshape(n_poses, 4)
+    up = [theta1, gamma + beta, -theta3, psi - gamma - beta + theta3, theta5, theta6]
+    down = [theta1, gamma - beta, theta3, psi - gamma + beta - theta3, theta5, theta6]
+    return ([up, down, _mirrored(up), _mirrored(down)],
+            (shoulder_singular, wrist_singular, elbow_singular, out_of_reach))
 
 
-def _residuals(arm: SixLinkArm, q: np.ndarray, pose: np.ndarray):
+def _mirrored(q):
+    """The back-facing twin of a front solution (the arm's symmetry about the base axis)."""
+    return [q[0] + np.pi, np.pi - q[1], -q[2], -q[3], np.pi - q[4], q[5] + np.pi]
+
+
+def _status(arm: SixLinkArm, q, shoulder, wrist, elbow, out_of_reach, xp):
+    """The :class:`IKStatus` code of a solution (columns), the highest that applies."""
+    beyond_limits = False
+    for k, low, high in arm.limited_joints:
+        beyond_limits = beyond_limits | (q[k] < low) | (q[k] > high)
+    return xp.where(out_of_reach, IKStatus.OUT_OF_REACH, xp.where(
+        beyond_limits, IKStatus.JOINT_LIMIT, xp.where(
+            shoulder, IKStatus.SHOULDER_SINGULAR, xp.where(
+                wrist, IKStatus.WRIST_SINGULAR, xp.where(
+                    elbow, IKStatus.ELBOW_SINGULAR, IKStatus.OK)))))
+
+
+def _residuals(arm: SixLinkArm, q, goal, xp):
     """
-    Position (m) and rotation angle (rad) errors of the forward kinematics.
+    Position (m) and rotation angle (rad) errors of the forward kinematics of ``q``.
 
-    ``q`` holds four solutions per pose. The angle uses
+    ``goal`` holds the requested ``n, o, a, p`` columns. The angle uses
     ``||R_fk - R||_F = 2 sqrt(2) sin(angle / 2)``, accurate near zero.
     """
-    rotation_fk, position_fk = _compose(arm.chain, q.T)
-    n_solutions = q.shape[0]
-    rotation_goal = np.repeat(np.moveaxis(pose[:, :3, :3], 0, -1), 4, axis=-1)
-    position_goal = np.repeat(pose[:, :3, 3].T, 4, axis=-1)
-    position_error = np.sqrt(((position_fk - position_goal) ** 2).sum(axis=0))
-    chord = np.sqrt(((rotation_fk - rotation_goal) ** 2).reshape(9, n_solutions).sum(axis=0))
-    orientation_error = 2.0 * np.arcsin(np.minimum(chord / (2.0 * np.sqrt(2.0)), 1.0))
-    return position_error, orientation_error
+    (nx, ny, nz), (ox, oy, oz), (ax, ay, az), (px, py, pz) = compose(arm.chain, q, xp)
+    (gnx, gny, gnz), (gox, goy, goz), (gax, gay, gaz), (gpx, gpy, gpz) = goal
+    position_sq = (px - gpx) ** 2 + (py - gpy) ** 2 + (pz - gpz) ** 2
+    chord_sq = ((nx - gnx) ** 2 + (ny - gny) ** 2 + (nz - gnz) ** 2
+                + (ox - gox) ** 2 + (oy - goy) ** 2 + (oz - goz) ** 2
+                + (ax - gax) ** 2 + (ay - gay) ** 2 + (az - gaz) ** 2)
+    half_chord = xp.minimum(xp.sqrt(chord_sq) * (0.5 / np.sqrt(2.0)), 1.0)
+    return xp.sqrt(position_sq), 2.0 * xp.asin(half_chord)
 
 
 def rank_by_seed(solutions: IKSolutions, seed: npt.ArrayLike) -> np.ndarray:

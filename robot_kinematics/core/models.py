@@ -59,6 +59,15 @@ class SixLinkArm:
             if not (math.isfinite(getattr(self, name)) and getattr(self, name) > 0.0):
                 raise ValueError(f'{name} must be a finite length > 0 m, got {getattr(self, name)}')
         _check_limits(self.lower, self.upper, len(self.joint_names), 6)
+        object.__setattr__(self, 'joint_names', tuple(self.joint_names))
+        object.__setattr__(self, 'lower', tuple(float(v) for v in self.lower))
+        object.__setattr__(self, 'upper', tuple(float(v) for v in self.upper))
+
+    @cached_property
+    def limited_joints(self) -> tuple[tuple[int, float, float], ...]:
+        """``(index, lower, upper)`` of each joint with a finite limit."""
+        return tuple((k, low, high) for k, (low, high) in enumerate(zip(self.lower, self.upper))
+                     if low > -math.inf or high < math.inf)
 
     @cached_property
     def chain(self) -> DHChain:
