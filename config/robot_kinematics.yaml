@@ -2,8 +2,7 @@
 # Units: m, rad, s, kg, kg m^2, m/s^2 (REP 103); frames follow REP 105.
 ik_service_node:
   ros__parameters:
-    base_frame: base_link          # requests in another frame are refused
-    tool_frame: tool0
+    base_frame: base_link          # requests in another frame are refused (no tf lookups)
     joint_names: [joint_1, joint_2, joint_3, joint_4, joint_5, joint_6]
     # 6-link DH lengths, m (SPEC 1; the paper prints none, l2 == l3 for Table 1)
     l1: 0.35                       # shoulder height above the base
@@ -11,9 +10,9 @@ ik_service_node:
     l3: 0.25                       # forearm
     l4: 0.10                       # joint 4 to the wrist point
     le: 0.10                       # wrist point to the tool point
-    # Joint limits, rad; empty lists mean no limits.
-    lower_limits: []
-    upper_limits: []
+    joint_limits_enabled: false    # true: solutions outside the limits are JOINT_LIMIT
+    lower_limits: [-3.141592653589793, -3.141592653589793, -3.141592653589793, -3.141592653589793, -3.141592653589793, -3.141592653589793]  # rad
+    upper_limits: [3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793]  # rad
     wrap_angles: true              # (-pi, pi]; false keeps the raw branch values
     wrist_flip: false              # true: the four solutions with sin(theta5) <= 0
 

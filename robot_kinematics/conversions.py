@@ -1,0 +1,196 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Conversions between ROS messages and the core's arrays, in one place.
+
+Units: m, rad, s, N m. Every function that reads a message validates it and
+raises ``ValueError`` with the reason, which the nodes turn into a failed
+response or a logged warning.
+"""
+
+from array import array
+
+from builtin_interfaces.msg import Duration, Time
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Path
+import numpy as np
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Header
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+from robot_kinematics.core.dynamics import TERM_NAMES, TorqueTerms
+from robot_kinematics.core.ik6 import CONFIGURATIONS, IKStatus
+from robot_kinematics.core.rotations import pose_matrices
+from robot_kinematics.core.trajectory import LineTrajectory
+from robot_kinematics_msgs.msg import JointTorques
+
+NANOSECONDS = 1_000_000_000
+
+
+def seconds_from_time(stamp) -> float:
+    """``builtin_interfaces`` Time or Duration to seconds."""
+    return stamp.sec + stamp.nanosec * 1e-9
+
+
+def duration_from_seconds(seconds: float) -> Duration:
+    """Seconds (>= 0) to a ``builtin_interfaces/Duration``."""
+    total = int(round(seconds * NANOSECONDS))
+    return Duration(sec=total // NANOSECONDS, nanosec=total % NANOSECONDS)
+
+
+def time_after(stamp: Time, seconds: float) -> Time:
+    """The ``builtin_interfaces/Time`` that is ``seconds`` after ``stamp``."""
+    total = stamp.sec * NANOSECONDS + stamp.nanosec + int(round(seconds * NANOSECONDS))
+    return Time(sec=total // NANOSECONDS, nanosec=total % NANOSECONDS)
+
+
+def matrix_from_pose(pose: PoseStamped) -> np.ndarray:
+    """``T_base_tool`` (4x4) of a PoseStamped; ValueError for NaN or a non-unit quaternion."""
+    p, o = pose.pose.position, pose.pose.orientation
+    return pose_matrices([p.x, p.y, p.z], [o.x, o.y, o.z, o.w])
+
+
+def seed_positions(seed: JointState, joint_names) -> np.ndarray | None:
+    """
+    Seed joint positions (rad) in the order of ``joint_names``, or None for no seed.
+
+    An empty seed means none; unnamed positions are taken in solver order.
+    """
+    if not seed.name and not seed.position:
+        return None
+    positions = np.asarray(seed.position, dtype=np.float64)
+    if positions.shape != (len(joint_names),):
+        raise ValueError(f'the seed must hold {len(joint_names)} positions, got {positions.size}')
+    if not np.isfinite(positions).all():
+        raise ValueError('the seed contains NaN or infinite positions')
+    if not seed.name:
+        return positions
+    if sorted(seed.name) != sorted(joint_names):
+        raise ValueError(f'seed joints {list(seed.name)} are not {list(joint_names)}')
+    order = [list(seed.name).index(name) for name in joint_names]
+    return positions[order]
+
+
+def joint_state(header: Header, names, positions=(), efforts=()) -> JointState:
+    """A JointState with the given names, positions (rad) and efforts (N m)."""
+    return JointState(header=header, name=list(names), position=array('d', positions),
+                      effort=array('d', efforts))
+
+
+def trajectory_message(header: Header, joint_names, move: LineTrajectory) -> JointTrajectory:
+    """The joint-space trajectory of a sampled move: positions, velocities, accelerations."""
+    points = [JointTrajectoryPoint(positions=array('d', q), velocities=array('d', qd),
+                                   accelerations=array('d', qdd),
+                                   time_from_start=duration_from_seconds(t))
+              for t, q, qd, qdd in zip(move.time.tolist(), move.q.tolist(), move.qd.tolist(),
+                                       move.qdd.tolist())]
+    return JointTrajectory(header=header, joint_names=list(joint_names), points=points)
+
+
+def path_message(header: Header, move: LineTrajectory) -> Path:
+    """The tool positions of a move as a ``nav_msgs/Path`` (identity orientations)."""
+    poses = []
+    for t, (x, y, z) in zip(move.time.tolist(), move.position.tolist()):
+        pose = PoseStamped(header=Header(stamp=time_after(header.stamp, t),
+                                         frame_id=header.frame_id))
+        pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = x, y, z
+        pose.pose.orientation.w = 1.0
+        poses.append(pose)
+    return Path(header=header, poses=poses)
+
+
+def trajectory_arrays(trajectory: JointTrajectory, joint_names):
+    """
+    Times (s) and q, qd, qdd (N, 3) of a trajectory, in the order of ``joint_names``.
+
+    Returns ``(time, q, qd, qdd, derived)``: when every point lacks velocities
+    and accelerations, both are derived from the positions by second-order
+    finite differences (``numpy.gradient``, ``derived`` is True); a trajectory
+    with only some of them is rejected.
+
+    Raises
+    ------
+    ValueError
+        For no points, unknown or missing joints, mismatched array lengths,
+        NaN or infinite values, or times that do not increase.
+    """
+    names = list(trajectory.joint_names)
+    if sorted(names) != sorted(joint_names) or len(set(names)) != len(names):
+        raise ValueError(f'joints {names} are not {list(joint_names)}')
+    points = trajectory.points
+    if not points:
+        raise ValueError('the trajectory has no points')
+    n_joints = len(names)
+    columns = {'positions': [], 'velocities': [], 'accelerations': []}
+    for k, point in enumerate(points):
+        for field, values in columns.items():
+            entries = getattr(point, field)
+            if len(entries) not in (0, n_joints) or (field == 'positions' and not len(entries)):
+                raise ValueError(f'point {k} has {len(entries)} {field} for {n_joints} joints')
+            values.append(entries)
+    time = np.array([seconds_from_time(p.time_from_start) for p in points])
+    if (np.diff(time) <= 0).any():
+        k = int(np.argmax(np.diff(time) <= 0)) + 1
+        raise ValueError(f'time_from_start must increase: point {k} is at {time[k]:g} s, '
+                         f'after {time[k - 1]:g} s')
+    order = [names.index(name) for name in joint_names]
+    q = np.array(columns['positions'], dtype=np.float64)[:, order]
+    rates = []
+    for field in ('velocities', 'accelerations'):
+        lengths = {len(entries) for entries in columns[field]}
+        if lengths == {n_joints}:
+            rates.append(np.array(columns[field], dtype=np.float64)[:, order])
+        elif lengths != {0}:
+            raise ValueError(f'some points have {field} and some do not')
+    derived = not rates
+    if derived:
+        if len(points) < 3:
+            raise ValueError('velocities and accelerations are missing and cannot be derived '
+                             'from fewer than 3 points')
+        qd = np.gradient(q, time, axis=0, edge_order=2)
+        rates = [qd, np.gradient(qd, time, axis=0, edge_order=2)]
+    elif len(rates) == 1:
+        raise ValueError('the trajectory has velocities or accelerations but not both')
+    qd, qdd = rates
+    for name, values in (('positions', q), ('velocities', qd), ('accelerations', qdd)):
+        if not np.isfinite(values).all():
+            k = int(np.argmax(~np.isfinite(values).all(axis=1)))
+            raise ValueError(f'point {k} has NaN or infinite {name}')
+    return time, q, qd, qdd, derived
+
+
+def torque_messages(header: Header, joint_names, time, terms: TorqueTerms) -> list[JointTorques]:
+    """One JointTorques message per point, stamped at ``header.stamp + time``."""
+    columns = {name: getattr(terms, name).tolist() for name in TERM_NAMES}
+    totals = terms.total.tolist()
+    names = list(joint_names)
+    messages = []
+    for k, t in enumerate(time.tolist()):
+        message = JointTorques(header=Header(stamp=time_after(header.stamp, t),
+                                             frame_id=header.frame_id), joint_names=names)
+        for name in TERM_NAMES:
+            setattr(message, name, array('d', columns[name][k]))
+        message.total = array('d', totals[k])
+        messages.append(message)
+    return messages
+
+
+def fill_solve_ik_response(response, solutions, joint_names, header: Header) -> None:
+    """Copy the four solutions, their labels, validity and residuals into a SolveIK response."""
+    statuses = [IKStatus(code).name for code in solutions.status.tolist()]
+    valid = solutions.valid.tolist()
+    response.solutions = [joint_state(header, joint_names, q) for q in solutions.q.tolist()]
+    response.configurations = list(CONFIGURATIONS)
+    response.valid = valid
+    response.status = statuses
+    response.position_errors = array('d', solutions.position_error.tolist())
+    response.orientation_errors = array('d', solutions.orientation_error.tolist())
+    response.success = any(valid)
+    if response.success:
+        response.error_code = response.SUCCESS
+        found = [label for label, ok in zip(CONFIGURATIONS, valid) if ok]
+        response.message = f'{len(found)} of 4 solutions valid: {", ".join(found)}'
+    else:
+        response.error_code = response.NO_IK_SOLUTION
+        response.message = 'no valid solution: ' + ', '.join(
+            f'{label} {status}' for label, status in zip(CONFIGURATIONS, statuses))

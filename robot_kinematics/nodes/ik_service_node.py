@@ -1,0 +1,118 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+``ik_service_node``: the ``solve_ik`` service (``robot_kinematics_msgs/srv/SolveIK``).
+
+Answers every request with the four closed-form solutions of the 6-link arm
+or with ``success=false``, an error code and the reason; it never dies on
+input. Units: m, rad.
+"""
+
+import math
+
+import rclpy
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+
+from robot_kinematics import conversions
+from robot_kinematics.core.ik6 import rank_by_seed, solve_ik
+from robot_kinematics.core.models import SixLinkArm
+from robot_kinematics.nodes import parameters
+from robot_kinematics_msgs.srv import SolveIK
+
+PARAMETERS = {
+    'base_frame': ('base_link', 'frame the requested poses must be in (REP 105)'),
+    'joint_names': ([f'joint_{i}' for i in range(1, 7)], 'names of joints 1..6'),
+    'l1': (SixLinkArm.l1, 'shoulder height above the base, m'),
+    'l2': (SixLinkArm.l2, 'upper arm length, m'),
+    'l3': (SixLinkArm.l3, 'forearm length, m'),
+    'l4': (SixLinkArm.l4, 'joint 4 to the wrist point, m'),
+    'le': (SixLinkArm.le, 'wrist point to the tool point, m'),
+    'joint_limits_enabled': (False, 'check lower_limits and upper_limits'),
+    'lower_limits': ([-math.pi] * 6, 'lower joint limits, rad'),
+    'upper_limits': ([math.pi] * 6, 'upper joint limits, rad'),
+    'wrap_angles': (True, 'wrap angles to (-pi, pi]; false keeps the raw branch values'),
+    'wrist_flip': (False, 'return the four solutions with sin(theta5) <= 0'),
+}
+
+
+def build_solver(values: dict) -> dict:
+    """The arm and options of a full parameter set; ValueError when they do not fit."""
+    limits = {}
+    if values['joint_limits_enabled']:
+        limits = {'lower': parameters.floats(values['lower_limits'], 'lower_limits', 6),
+                  'upper': parameters.floats(values['upper_limits'], 'upper_limits', 6)}
+    if not values['base_frame']:
+        raise ValueError('base_frame must not be empty')
+    arm = SixLinkArm(l1=values['l1'], l2=values['l2'], l3=values['l3'], l4=values['l4'],
+                     le=values['le'], joint_names=tuple(values['joint_names']), **limits)
+    return {'arm': arm, 'base_frame': values['base_frame'], 'wrap': values['wrap_angles'],
+            'wrist_flip': values['wrist_flip']}
+
+
+class IKServiceNode(Node):
+    """Serves ``solve_ik``; the solver is rebuilt whenever a parameter changes."""
+
+    def __init__(self, **kwargs):
+        super().__init__('ik_service_node', **kwargs)
+        self._solver = build_solver(parameters.declare(self, PARAMETERS))
+        parameters.guard(self, PARAMETERS, build_solver, self._use)
+        self._service = self.create_service(SolveIK, 'solve_ik', self._solve)
+
+    def _use(self, solver: dict) -> None:
+        self._solver = solver
+        self.get_logger().info(f'solver parameters updated: {solver["arm"]}')
+
+    def _solve(self, request, response):
+        try:
+            return self._answer(request, response)
+        except Exception as error:  # the service must answer every request
+            self.get_logger().error(f'solve_ik failed: {error!r}')
+            response.success, response.error_code = False, SolveIK.Response.FAILURE
+            response.message = f'internal error: {error}'
+            return response
+
+    def _answer(self, request, response):
+        solver = self._solver
+        arm, frame = solver['arm'], request.pose.header.frame_id
+        response.nearest = -1
+        if frame not in ('', solver['base_frame']):
+            response.error_code = SolveIK.Response.FRAME_TRANSFORM_FAILURE
+            response.message = (f'pose is in frame {frame!r}; this solver takes poses in '
+                                f'{solver["base_frame"]!r} (it does no tf lookups)')
+            return response
+        try:
+            pose = conversions.matrix_from_pose(request.pose)
+        except ValueError as error:
+            response.error_code = SolveIK.Response.INVALID_GOAL_CONSTRAINTS
+            response.message = f'invalid pose: {error}'
+            return response
+        try:
+            seed = conversions.seed_positions(request.seed, arm.joint_names)
+        except ValueError as error:
+            response.error_code = SolveIK.Response.INVALID_ROBOT_STATE
+            response.message = f'invalid seed: {error}'
+            return response
+        solutions = solve_ik(arm, pose, wrap=solver['wrap'], wrist_flip=solver['wrist_flip'])
+        if seed is not None and solutions.valid.any():
+            response.nearest = int(rank_by_seed(solutions, seed)[0])
+        conversions.fill_solve_ik_response(response, solutions, arm.joint_names,
+                                           request.pose.header)
+        return response
+
+
+def main(args=None):
+    """Run ``ik_service_node`` until shutdown."""
+    rclpy.init(args=args)
+    node = IKServiceNode()
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == '__main__':
+    main()

@@ -1,0 +1,56 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Starting and stopping node processes, for the demo, the tests and the benchmarks.
+
+Each process runs in its own process group (session), so that stopping it
+ends everything it started: SIGTERM to the group, then SIGKILL if it has not
+exited within the grace period.
+"""
+
+import os
+import signal
+import subprocess
+import sys
+
+NODE_MODULES = {
+    'ik_service_node': 'robot_kinematics.nodes.ik_service_node',
+    'trajectory_node': 'robot_kinematics.nodes.trajectory_node',
+    'dynamics_node': 'robot_kinematics.nodes.dynamics_node',
+}
+
+
+def isolated_environment(domain_id: int) -> dict:
+    """This process's environment on ``domain_id`` with discovery kept to this host."""
+    env = dict(os.environ)
+    env.update(ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
+               PYTHONUNBUFFERED='1')
+    return env
+
+
+def start_node(name: str, ros_arguments=(), env=None, log=None) -> subprocess.Popen:
+    """Start one of :data:`NODE_MODULES` as ``python -m`` in a new process group."""
+    command = [sys.executable, '-m', NODE_MODULES[name], '--ros-args', *ros_arguments]
+    return subprocess.Popen(command, env=env, stdin=subprocess.DEVNULL,
+                            stdout=log or subprocess.DEVNULL, stderr=subprocess.STDOUT,
+                            start_new_session=True)
+
+
+def stop(process: subprocess.Popen, grace: float = 5.0) -> int:
+    """End ``process`` and its group: SIGTERM, then SIGKILL after ``grace`` seconds."""
+    for sig, wait in ((signal.SIGTERM, grace), (signal.SIGKILL, grace)):
+        if process.poll() is not None:
+            break
+        try:
+            os.killpg(process.pid, sig)
+        except ProcessLookupError:
+            break
+        try:
+            process.wait(timeout=wait)
+        except subprocess.TimeoutExpired:
+            continue
+    try:  # children left in the group after the leader exited
+        os.killpg(process.pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
+    return process.wait()
