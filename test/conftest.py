@@ -21,3 +21,50 @@ def arm6():
 @pytest.fixture
 def arm3():
     return ThreeLinkArm()
+
+
+@pytest.fixture(scope='session')
+def ros_domain():
+    """A ROS domain of this test run alone, with discovery kept to this host."""
+    import os
+    domain = 20 + os.getpid() % 80
+    os.environ.update(ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    return domain
+
+
+@pytest.fixture(scope='session')
+def ros(ros_domain):
+    """rclpy, initialised on the test domain for the whole session."""
+    rclpy = pytest.importorskip('rclpy')
+    rclpy.init()
+    yield rclpy
+    rclpy.try_shutdown()
+
+
+@pytest.fixture(scope='module')
+def client_node(ros, request):
+    """One client node per test module, so discovery happens once."""
+    node = ros.create_node(f'test_client_{request.module.__name__.rsplit(".", 1)[-1]}')
+    yield node
+    node.destroy_node()
+
+
+@pytest.fixture(scope='module')
+def launch(ros_domain, tmp_path_factory):
+    """Start node processes by name; every one is stopped when the module ends."""
+    from robot_kinematics import processes
+    started = []
+    logs = tmp_path_factory.mktemp('node_logs')
+
+    def start(name, *ros_arguments, alias=None):
+        log_path = logs / f'{alias or name}.log'
+        process = processes.start_node(name, ros_arguments,
+                                       env=processes.isolated_environment(ros_domain),
+                                       log=open(log_path, 'w'))
+        process.log_path = log_path
+        started.append(process)
+        return process
+
+    yield start
+    for process in started:
+        processes.stop(process)

@@ -92,6 +92,7 @@ class DynamicsNode(Node):
         messages = conversions.torque_messages(header, arm.joint_names, times, terms)
         self._timer.cancel()
         self._queue, self._next, self._times = messages, 0, times
+        self.get_logger().info(f'publishing the torques of a {len(times)}-point trajectory')
         if self._model['playback_rate'] == 0.0:
             self._publish_until(len(messages))
         else:

@@ -11,5 +11,7 @@ LATCHED = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST,
 
 STREAM = QoSProfile(depth=5000, history=HistoryPolicy.KEEP_LAST,
                     reliability=ReliabilityPolicy.RELIABLE,
-                    durability=DurabilityPolicy.VOLATILE)
-"""Reliable with a deep queue, so a trajectory's points published at once are not lost."""
+                    durability=DurabilityPolicy.TRANSIENT_LOCAL)
+"""Reliable and transient local with a deep history: a trajectory's points published at
+once are not lost, even by a subscriber whose discovery completes just after; volatile
+subscribers (``ros2 topic echo`` by default) match too and get only what follows."""

@@ -1,0 +1,112 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Client side of the nodes, for users without ros2cli: call ``solve_ik``, set a
+node's parameters, collect ``joint_torques``. Used by the ``robot-kinematics``
+ROS subcommands, the demo and the integration tests.
+"""
+
+import time
+
+from geometry_msgs.msg import PoseStamped
+import rclpy
+from rclpy.parameter import Parameter
+from rclpy.parameter_client import AsyncParameterClient
+from sensor_msgs.msg import JointState
+
+from robot_kinematics.nodes.qos import STREAM
+from robot_kinematics_msgs.msg import JointTorques
+from robot_kinematics_msgs.srv import SolveIK
+
+
+class Timeout(RuntimeError):
+    """Something did not arrive in time (no node running, or no discovery yet)."""
+
+
+def solve_ik_request(position, quaternion_xyzw, frame_id: str = 'base_link',
+                     seed=None) -> SolveIK.Request:
+    """A SolveIK request for a position (m) and quaternion, with an optional seed (rad)."""
+    pose = PoseStamped()
+    pose.header.frame_id = frame_id
+    pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = map(float, position)
+    o = pose.pose.orientation
+    o.x, o.y, o.z, o.w = map(float, quaternion_xyzw)
+    request = SolveIK.Request(pose=pose)
+    if seed is not None:
+        request.seed = JointState(position=[float(v) for v in seed])
+    return request
+
+
+def wait_until(node, condition, timeout: float, what: str) -> None:
+    """Spin ``node`` until ``condition()`` holds; raise :class:`Timeout` naming ``what``."""
+    deadline = time.monotonic() + timeout
+    while not condition():
+        if time.monotonic() > deadline:
+            raise Timeout(f'timed out after {timeout:g} s waiting for {what}')
+        rclpy.spin_once(node, timeout_sec=0.05)
+
+
+def call(node, client, request, timeout: float = 10.0):
+    """Call a service and return its response; waits for the service first."""
+    if not client.wait_for_service(timeout_sec=timeout):
+        raise Timeout(f'service {client.srv_name} is not available after {timeout:g} s')
+    future = client.call_async(request)
+    wait_until(node, future.done, timeout, f'a response from {client.srv_name}')
+    return future.result()
+
+
+def set_parameters(node, target: str, values: dict, timeout: float = 10.0) -> list:
+    """Set parameters of node ``target``; return their ``SetParametersResult``s."""
+    client = AsyncParameterClient(node, target)
+    if not client.wait_for_services(timeout_sec=timeout):
+        raise Timeout(f'the parameter services of {target} are not available')
+    future = client.set_parameters([Parameter(name, value=value) for name, value in values.items()])
+    wait_until(node, future.done, timeout, f'{target} to set {sorted(values)}')
+    return list(future.result().results)
+
+
+def _nanoseconds(stamp) -> int:
+    return stamp.sec * 1_000_000_000 + stamp.nanosec
+
+
+class TorqueCollector:
+    """Subscribes to ``joint_torques`` and keeps every message received."""
+
+    def __init__(self, node, topic: str = 'joint_torques'):
+        self.messages: list[JointTorques] = []
+        self._node = node
+        self.subscription = node.create_subscription(JointTorques, topic, self.messages.append,
+                                                     STREAM)
+
+    def wait_for(self, count: int, timeout: float = 10.0) -> list[JointTorques]:
+        """Spin until ``count`` messages are in; return them."""
+        wait_until(self._node, lambda: len(self.messages) >= count, timeout,
+                   f'{count} joint_torques messages (have {len(self.messages)})')
+        return self.messages[:count]
+
+    def for_trajectory(self, trajectory, timeout: float = 10.0) -> list[JointTorques]:
+        """
+        Spin until every point of ``trajectory`` has its torques; return them in order.
+
+        Messages are matched by stamp: the trajectory's start plus each point's
+        ``time_from_start``.
+        """
+        start = _nanoseconds(trajectory.header.stamp)
+        wanted = {start + _nanoseconds(p.time_from_start) for p in trajectory.points}
+
+        def matching():
+            found = {}
+            for message in self.messages:
+                stamp = _nanoseconds(message.header.stamp)
+                if stamp in wanted:
+                    found[stamp] = message
+            return found
+        wait_until(self._node, lambda: len(matching()) == len(wanted), timeout,
+                   f'the torques of a {len(wanted)}-point trajectory')
+        found = matching()
+        return [found[stamp] for stamp in sorted(found)]
+
+    def wait_for_publisher(self, timeout: float = 10.0) -> None:
+        """Spin until a publisher of the topic is matched."""
+        wait_until(self._node, lambda: self.subscription.get_publisher_count() > 0, timeout,
+                   f'a publisher on {self.subscription.topic_name}')

@@ -1,0 +1,101 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""ik_service_node over real Fast DDS: a separate process, an isolated domain."""
+
+import math
+
+import numpy as np
+import pytest
+
+from robot_kinematics import paper
+from robot_kinematics.core.dh import forward_kinematics
+from robot_kinematics.core.ik6 import CONFIGURATIONS, solve_ik
+from robot_kinematics.core.models import SixLinkArm
+from robot_kinematics.core.rotations import quaternions_from_matrices
+
+ros_client = pytest.importorskip('robot_kinematics.ros_client')
+SolveIK = pytest.importorskip('robot_kinematics_msgs.srv').SolveIK
+
+TABLE1_POSE = forward_kinematics(SixLinkArm().chain, np.radians(paper.TABLE1_Q_DEG))
+TABLE1_POSITION = TABLE1_POSE[:3, 3]
+TABLE1_QUATERNION = quaternions_from_matrices(TABLE1_POSE[:3, :3])
+
+
+@pytest.fixture(scope='module')
+def service_process(launch):
+    return launch('ik_service_node')
+
+
+@pytest.fixture(scope='module')
+def solve(client_node, service_process):
+    client = client_node.create_client(SolveIK, 'solve_ik')
+
+    def call(position=TABLE1_POSITION, quaternion=TABLE1_QUATERNION, **kwargs):
+        request = ros_client.solve_ik_request(position, quaternion, **kwargs)
+        return ros_client.call(client_node, client, request, timeout=20.0)
+    return call
+
+
+def test_table1_pose_gets_the_four_solutions_of_the_core(solve):
+    response = solve()
+    assert response.success and response.error_code == SolveIK.Response.SUCCESS
+    assert list(response.configurations) == list(CONFIGURATIONS)
+    expected = solve_ik(SixLinkArm(), TABLE1_POSE)
+    q = np.array([s.position for s in response.solutions])
+    np.testing.assert_allclose(q, expected.q, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(q[0], np.radians(paper.TABLE1_Q_DEG), atol=1e-9)
+    assert list(response.valid) == [True] * 4
+    assert list(response.status) == ['OK'] * 4
+    assert max(response.position_errors) < 1e-9 and max(response.orientation_errors) < 1e-9
+    assert all(list(s.name) == [f'joint_{i}' for i in range(1, 7)] for s in response.solutions)
+    assert response.nearest == -1
+
+
+@pytest.mark.parametrize('index', range(4))
+def test_a_seed_picks_the_nearest_solution(solve, index):
+    near = solve_ik(SixLinkArm(), TABLE1_POSE).q[index] + 0.01
+    assert solve(seed=near).nearest == index
+
+
+@pytest.mark.parametrize('kwargs, code, words', [
+    (dict(frame_id='world'), 'FRAME_TRANSFORM_FAILURE', "frame 'world'"),
+    (dict(position=[math.nan, 0.0, 0.3]), 'INVALID_GOAL_CONSTRAINTS', 'NaN'),
+    (dict(position=[math.inf, 0.0, 0.3]), 'INVALID_GOAL_CONSTRAINTS', 'infinite'),
+    (dict(quaternion=[0.0, 0.0, 0.0, 0.0]), 'INVALID_GOAL_CONSTRAINTS', 'norm 0'),
+    (dict(quaternion=[0.0, 0.0, 0.0, 2.0]), 'INVALID_GOAL_CONSTRAINTS', 'norm 2'),
+    (dict(position=[3.0, 0.0, 0.3]), 'NO_IK_SOLUTION', 'OUT_OF_REACH'),
+    (dict(seed=[0.0] * 5), 'INVALID_ROBOT_STATE', '6 positions'),
+    (dict(seed=[math.nan] * 6), 'INVALID_ROBOT_STATE', 'NaN'),
+])
+def test_bad_requests_get_a_clear_answer_and_the_node_stays_up(solve, service_process, kwargs,
+                                                               code, words):
+    response = solve(**kwargs)
+    assert not response.success
+    assert response.error_code == getattr(SolveIK.Response, code)
+    assert words in response.message
+    assert service_process.poll() is None
+    assert solve().success  # still answering
+
+
+def test_singular_pose_is_flagged(solve):
+    q = np.radians([20.0, 30.0, -40.0, 10.0, 0.0, 25.0])  # wrist singular
+    pose = forward_kinematics(SixLinkArm().chain, q)
+    response = solve(position=pose[:3, 3], quaternion=quaternions_from_matrices(pose[:3, :3]))
+    assert not response.success and response.error_code == SolveIK.Response.NO_IK_SOLUTION
+    assert list(response.status) == ['WRIST_SINGULAR'] * 4
+    assert max(response.position_errors) < 1e-9  # the representative still reaches the pose
+
+
+def test_invalid_parameters_are_rejected_and_valid_ones_applied(client_node, solve):
+    rejected = ros_client.set_parameters(client_node, 'ik_service_node', {'l2': -0.25})
+    assert not rejected[0].successful and 'l2' in rejected[0].reason
+    assert solve().success
+    accepted = ros_client.set_parameters(client_node, 'ik_service_node',
+                                         {'joint_limits_enabled': True,
+                                          'lower_limits': [-math.pi / 2] + [-math.pi] * 5,
+                                          'upper_limits': [math.pi / 2] + [math.pi] * 5})
+    assert all(result.successful for result in accepted)
+    try:
+        assert list(solve().status) == ['OK', 'OK', 'JOINT_LIMIT', 'JOINT_LIMIT']
+    finally:
+        ros_client.set_parameters(client_node, 'ik_service_node', {'joint_limits_enabled': False})
