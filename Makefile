@@ -5,7 +5,7 @@ venv:
 	@scripts/bootstrap
 
 run: venv
-	@.venv/bin/robot-kinematics experiment
+	@.venv/bin/robot-kinematics demo
 
 test: venv
 	@.venv/bin/python -m pytest

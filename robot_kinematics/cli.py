@@ -15,10 +15,10 @@ import sys
 
 import numpy as np
 
-from robot_kinematics import paper
+from robot_kinematics import paper, report
 from robot_kinematics.core.dh import forward_kinematics
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
-from robot_kinematics.core.ik6 import CONFIGURATIONS, IKStatus, rank_by_seed, solve_ik
+from robot_kinematics.core.ik6 import IKStatus, rank_by_seed, solve_ik
 from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
 from robot_kinematics.core.rotations import pose_matrices, quaternions_from_matrices
 from robot_kinematics.core.trajectory import PROFILES, straight_line
@@ -69,16 +69,6 @@ def _add_line_flags(parser):
     parser.add_argument('--elbow', choices=('up', 'down'), default='up')
 
 
-def _table(header: list[str], rows: list[list], floats: str = '{:.6f}') -> str:
-    """Columns right-aligned to their widest cell, the first one left-aligned."""
-    cells = [header] + [[floats.format(v) if isinstance(v, float) else str(v) for v in row]
-                        for row in rows]
-    widths = [max(len(row[i]) for row in cells) for i in range(len(header))]
-    return '\n'.join('  '.join([row[0].ljust(widths[0])]
-                               + [c.rjust(w) for c, w in zip(row[1:], widths[1:])])
-                     for row in cells)
-
-
 def _fk(args):
     pose = forward_kinematics(SixLinkArm().chain, _joints(args, 'joints'))
     result = {'position_m': pose[:3, 3].tolist(),
@@ -104,30 +94,13 @@ def _ik(args):
     nearest = int(rank_by_seed(solutions, seed)[0]) if seed is not None else None
     if nearest is not None and not solutions.valid[nearest]:
         nearest = None
-    result = {'solutions': [
-        {'configuration': label, 'q_rad': solutions.q[i].tolist(),
-         'valid': bool(solutions.valid[i]), 'status': IKStatus(solutions.status[i]).name,
-         'position_error_m': float(solutions.position_error[i]),
-         'orientation_error_rad': float(solutions.orientation_error[i])}
-        for i, label in enumerate(CONFIGURATIONS)], 'nearest': nearest}
+    result = {'solutions': report.solution_records(solutions), 'nearest': nearest}
     if not solutions.valid.any():
         reason = IKStatus(solutions.status.max()).name.lower()
         raise NoSolution(f'no valid solution ({reason})', result if args.json else None)
     if args.json:
         return result
-    return _solutions_table(result)
-
-
-def _solutions_table(result) -> str:
-    header = ['configuration'] + [f'theta{i} (deg)' for i in range(1, 7)] + [
-        'status', 'pos err (m)', 'rot err (rad)']
-    rows = [[s['configuration']] + [f'{v:.6f}' for v in np.degrees(s['q_rad'])]
-            + [s['status'], f"{s['position_error_m']:.2e}", f"{s['orientation_error_rad']:.2e}"]
-            for s in result['solutions']]
-    text = _table(header, rows)
-    if result.get('nearest') is not None:
-        text += f"\nnearest to the seed: {CONFIGURATIONS[result['nearest']]}"
-    return text
+    return report.solutions_table(result['solutions'], nearest)
 
 
 def _move(args):
@@ -146,7 +119,7 @@ def _trajectory(args):
         f'qd{i} (deg/s)' for i in (1, 2, 3)] + [f'qdd{i} (deg/s2)' for i in (1, 2, 3)]
     rows = [[t, *np.degrees(np.concatenate([q, qd, qdd]))]
             for t, q, qd, qdd in zip(move.time, move.q, move.qd, move.qdd)]
-    return _table(header, [[float(v) for v in row] for row in rows], '{:.4f}')
+    return report.table(header, [[float(v) for v in row] for row in rows], '{:.4f}')
 
 
 def _torques(args):
@@ -160,36 +133,34 @@ def _torques(args):
     header = ['t (s)'] + [f'{name} (N m)' for name in TERM_NAMES] + ['total (N m)']
     rows = [[float(t)] + [float(getattr(terms, name)[k, joint]) for name in TERM_NAMES]
             + [float(terms.total[k, joint])] for k, t in enumerate(move.time)]
-    return f'joint {args.joint} torque terms\n' + _table(header, rows, '{:.4f}')
+    return f'joint {args.joint} torque terms\n' + report.table(header, rows, '{:.4f}')
 
 
 def _experiment(args):
     pose, solutions = paper.table1()
-    table1 = {'q_deg': list(paper.TABLE1_Q_DEG), 'T_base_tool': pose.tolist(), 'solutions': [
-        {'configuration': label, 'q_rad': solutions.q[i].tolist(),
-         'valid': bool(solutions.valid[i]), 'status': IKStatus(solutions.status[i]).name,
-         'position_error_m': float(solutions.position_error[i]),
-         'orientation_error_rad': float(solutions.orientation_error[i])}
-        for i, label in enumerate(CONFIGURATIONS)]}
+    table1 = {'q_deg': list(paper.TABLE1_Q_DEG), 'T_base_tool': pose.tolist(),
+              'solutions': report.solution_records(solutions)}
     torques = paper.joint_torque_peaks(profile=args.profile, elbow=args.elbow)
     if args.json:
         return {'table1': table1, 'joint2_torque_peaks': torques}
+    return table1_text(table1['solutions']) + '\n\n' + torque_peaks_text(torques, args.profile,
+                                                                        args.elbow)
+
+
+def table1_text(records: list[dict]) -> str:
+    """Table 1's heading and its four solutions."""
     q_text = ', '.join(f'{v:g}' for v in paper.TABLE1_Q_DEG)
     arm = SixLinkArm()
-    lines = [f'Table 1: the four IK solutions of the 6-link arm for ({q_text}) deg',
-             f'(l1={arm.l1} l2={arm.l2} l3={arm.l3} l4={arm.l4} le={arm.le} m, double precision)',
-             _solutions_table(table1), '',
-             f'Joint 2 torque terms on the straight line {paper.LINE_START} -> {paper.LINE_END} m '
-             f'({args.profile} profile, elbow {args.elbow}): peak |tau| in N m']
-    low, high = torques[0], torques[-1]
-    header = ['term'] + [f"{t['peak_speed']:g} m/s" for t in torques] + ['ratio']
-    rows = [[name] + [f"{t['peaks'][name]:.4f}" for t in torques]
-            + [f"{high['peaks'][name] / low['peaks'][name]:.6f}"]
-            for name in list(TERM_NAMES) + ['total']]
-    lines.append(_table(header, rows))
-    lines.append('durations: ' + ', '.join(f"{t['duration']:.4f} s at {t['peak_speed']:g} m/s"
-                                           for t in torques))
-    return '\n'.join(lines)
+    return (f'Table 1: the four IK solutions of the 6-link arm for ({q_text}) deg\n'
+            f'(l1={arm.l1} l2={arm.l2} l3={arm.l3} l4={arm.l4} le={arm.le} m, double precision)\n'
+            + report.solutions_table(records))
+
+
+def torque_peaks_text(summary: list[dict], profile: str, elbow: str) -> str:
+    """The joint-2 torque summary's heading and table."""
+    return (f'Joint 2 torque terms on the straight line {paper.LINE_START} -> {paper.LINE_END} m '
+            f'({profile} profile, elbow {elbow}): peak |tau| in N m\n'
+            + report.peaks_table(summary))
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -221,16 +192,64 @@ def build_parser() -> argparse.ArgumentParser:
     experiment.add_argument('--elbow', choices=('up', 'down'), default='up')
     for sub in (fk, ik, trajectory, torques, experiment):
         sub.add_argument('--json', action='store_true', help='machine-readable output')
+
+    commands.add_parser('demo', help='the experiment through the three nodes over DDS')
+    ros = commands.add_parser('ros', help='talk to the running nodes (no ros2cli needed)')
+    ros_commands = ros.add_subparsers(dest='ros_command', required=True, parser_class=_Parser)
+    solve = ros_commands.add_parser('solve', help='call solve_ik and print the four solutions')
+    solve.add_argument('--position', type=float, nargs=3, metavar='M', required=True)
+    solve.add_argument('--quaternion', type=float, nargs=4, metavar=('X', 'Y', 'Z', 'W'),
+                       required=True)
+    solve.add_argument('--frame', default='base_link', help='frame_id of the pose')
+    _add_joint_flags(solve, 'seed', 6, 'rank the solutions by distance to this configuration')
+    echo = ros_commands.add_parser('echo-torques', help='print joint_torques as a table')
+    echo.add_argument('--joint', type=int, choices=(1, 2, 3), default=2)
+    echo.add_argument('--count', type=int, default=0, help='stop after this many (0: never)')
+    ros_commands.add_parser('up', help='run the three nodes in one process; ROS arguments '
+                            'follow --ros-args, e.g. --ros-args --params-file FILE')
+    for sub in (solve, echo):
+        sub.add_argument('--timeout', type=float, default=10.0, help='seconds to wait')
+        sub.add_argument('--json', action='store_true', help='machine-readable output')
     return parser
 
 
+def _ros(args):
+    from robot_kinematics import ros_cli, ros_client
+    try:
+        if args.ros_command == 'solve':
+            result, status = ros_cli.solve(args.position, args.quaternion, args.frame,
+                                           _joints(args, 'seed', required=False), args.timeout,
+                                           args.json)
+        elif args.ros_command == 'echo-torques':
+            result, status = ros_cli.echo_torques(args.joint, args.count, args.timeout, args.json)
+        else:
+            result, status = None, ros_cli.up(args.ros_arguments)
+    except ros_client.Timeout as error:
+        raise ValueError(str(error)) from None
+    if status:
+        raise NoSolution(result['message'] if args.json else result.splitlines()[-1], result)
+    return result
+
+
+def _demo(args):
+    from robot_kinematics import demo
+    status = demo.run()
+    if status:
+        raise NoSolution('the demo did not complete', None)
+
+
 COMMANDS = {'fk': _fk, 'ik': _ik, 'trajectory': _trajectory, 'torques': _torques,
-            'experiment': _experiment}
+            'experiment': _experiment, 'demo': _demo, 'ros': _ros}
 
 
 def main(argv=None) -> int:
     """Run ``robot-kinematics``; return the exit status."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    ros_arguments = []
+    if '--ros-args' in argv:
+        argv, ros_arguments = argv[:argv.index('--ros-args')], argv[argv.index('--ros-args') + 1:]
     args = build_parser().parse_args(argv)
+    args.ros_arguments = ros_arguments
     status = 0
     try:
         result = COMMANDS[args.command](args)
@@ -243,7 +262,7 @@ def main(argv=None) -> int:
     if result is None:
         return status
     try:
-        print(json.dumps(result) if args.json else result)
+        print(json.dumps(result) if getattr(args, 'json', False) else result)
     except BrokenPipeError:
         sys.stderr.close()  # the reader (head, less) left early; that is not an error
     return status

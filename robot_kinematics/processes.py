@@ -9,6 +9,7 @@ exited within the grace period.
 """
 
 import os
+import pathlib
 import signal
 import subprocess
 import sys
@@ -18,6 +19,21 @@ NODE_MODULES = {
     'trajectory_node': 'robot_kinematics.nodes.trajectory_node',
     'dynamics_node': 'robot_kinematics.nodes.dynamics_node',
 }
+
+
+def params_file() -> str:
+    """The shipped params file: the installed share directory, else the source tree's."""
+    source = pathlib.Path(__file__).resolve().parents[1] / 'config' / 'robot_kinematics.yaml'
+    if source.is_file():
+        return str(source)
+    from ament_index_python.packages import get_package_share_directory
+    return str(pathlib.Path(get_package_share_directory('robot_kinematics'))
+               / 'config' / 'robot_kinematics.yaml')
+
+
+def private_domain_id() -> int:
+    """A ROS domain id in 1..100 taken from this process id, to stay apart from others."""
+    return 1 + os.getpid() % 100
 
 
 def isolated_environment(domain_id: int) -> dict:

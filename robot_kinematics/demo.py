@@ -1,0 +1,98 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+The main job over DDS: the paper's experiment run through the three nodes.
+
+Starts ``ik_service_node``, ``trajectory_node`` and ``dynamics_node`` as
+separate processes (each in its own process group) on a private ROS domain
+with localhost discovery, calls ``solve_ik`` with Table 1's pose, lets the
+trajectory node publish at 0.5 and then 1.0 m/s, collects the dynamics node's
+torques, prints the four solutions and the joint-2 torque summary, and stops
+every process it started.
+"""
+
+import os
+import pathlib
+import tempfile
+
+import rclpy
+from trajectory_msgs.msg import JointTrajectory
+import yaml
+
+from robot_kinematics import cli, processes, ros_client
+from robot_kinematics.conversions import seconds_from_time
+from robot_kinematics.nodes.qos import LATCHED
+from robot_kinematics.paper import TABLE1_Q_DEG
+from robot_kinematics.ros_cli import peaks, response_records
+from robot_kinematics_msgs.srv import SolveIK
+
+TIMEOUT = 30.0
+"""Longest wait for any one step, s (discovery on loopback takes a few seconds)."""
+
+SPEEDS_AND_PERIODS = ((0.5, 0.01), (1.0, 0.005))
+"""Peak speeds (m/s) with sample periods (s) that give both moves the same tau grid."""
+
+
+def run(domain_id: int | None = None) -> int:
+    """Run the experiment; return the exit status."""
+    domain_id = domain_id if domain_id is not None else processes.private_domain_id()
+    env = processes.isolated_environment(domain_id)
+    os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')})
+    params = processes.params_file()
+    settings = yaml.safe_load(pathlib.Path(params).read_text())['trajectory_node']['ros__parameters']
+    logs = pathlib.Path(tempfile.mkdtemp(prefix='robot_kinematics_demo_'))
+    started = [processes.start_node(name, ('--params-file', params), env,
+                                    open(logs / f'{name}.log', 'w'))
+               for name in processes.NODE_MODULES]
+    rclpy.init()
+    node = rclpy.create_node('robot_kinematics_demo')
+    try:
+        print(cli.table1_text(solve_table1(node)))
+        summary = torque_summary(node)
+        print()
+        print(cli.torque_peaks_text(summary, settings['profile'], settings['elbow']))
+        print(f'(through DDS on ROS domain {domain_id}: solve_ik, joint_trajectory and '
+              f'{sum(s["messages"] for s in summary)} joint_torques messages; logs in {logs})')
+        return 0
+    except ros_client.Timeout as error:
+        print(f'robot-kinematics demo: error: {error} (node logs in {logs})')
+        return 1
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+        for process in started:
+            processes.stop(process)
+
+
+def solve_table1(node) -> list[dict]:
+    """Call ``solve_ik`` with the pose of Table 1's configuration."""
+    from robot_kinematics.core.dh import forward_kinematics
+    from robot_kinematics.core.models import SixLinkArm
+    from robot_kinematics.core.rotations import quaternions_from_matrices
+    import numpy as np
+    pose = forward_kinematics(SixLinkArm().chain, np.radians(TABLE1_Q_DEG))
+    request = ros_client.solve_ik_request(pose[:3, 3], quaternions_from_matrices(pose[:3, :3]))
+    response = ros_client.call(node, node.create_client(SolveIK, 'solve_ik'), request, TIMEOUT)
+    return response_records(response)
+
+
+def torque_summary(node) -> list[dict]:
+    """Publish the move at each speed and reduce the received joint-2 torques to peaks."""
+    trajectories = []
+    node.create_subscription(JointTrajectory, 'joint_trajectory', trajectories.append, LATCHED)
+    collector = ros_client.TorqueCollector(node)
+    summary = []
+    for speed, period in SPEEDS_AND_PERIODS:
+        seen = len(trajectories)
+        results = ros_client.set_parameters(node, 'trajectory_node',
+                                            {'peak_speed': speed, 'period': period}, TIMEOUT)
+        if not all(result.successful for result in results):
+            raise ros_client.Timeout(f'trajectory_node refused the move: {results}')
+        ros_client.wait_until(node, lambda: len(trajectories) > seen, TIMEOUT,
+                              f'the {speed:g} m/s trajectory')
+        trajectory = trajectories[-1]
+        messages = collector.for_trajectory(trajectory, TIMEOUT)
+        summary.append({'peak_speed': speed,
+                        'duration': seconds_from_time(trajectory.points[-1].time_from_start),
+                        'peaks': peaks(messages, 1), 'messages': len(messages)})
+    return summary

@@ -1,0 +1,56 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Results as JSON-ready dicts and as readable tables (degrees labelled).
+
+Shared by the command line and the DDS demo, so both print the same thing.
+"""
+
+import numpy as np
+
+from robot_kinematics.core.dynamics import TERM_NAMES
+from robot_kinematics.core.ik6 import CONFIGURATIONS, IKSolutions, IKStatus
+
+PEAK_TERMS = tuple(TERM_NAMES) + ('total',)
+
+
+def table(header: list[str], rows: list[list], floats: str = '{:.6f}') -> str:
+    """Columns right-aligned to their widest cell, the first one left-aligned."""
+    cells = [header] + [[floats.format(v) if isinstance(v, float) else str(v) for v in row]
+                        for row in rows]
+    widths = [max(len(row[i]) for row in cells) for i in range(len(header))]
+    return '\n'.join('  '.join([row[0].ljust(widths[0])]
+                               + [c.rjust(w) for c, w in zip(row[1:], widths[1:])])
+                     for row in cells)
+
+
+def solution_records(solutions: IKSolutions) -> list[dict]:
+    """The four solutions of one pose as dicts with the README's JSON keys."""
+    return [{'configuration': label, 'q_rad': solutions.q[i].tolist(),
+             'valid': bool(solutions.valid[i]), 'status': IKStatus(solutions.status[i]).name,
+             'position_error_m': float(solutions.position_error[i]),
+             'orientation_error_rad': float(solutions.orientation_error[i])}
+            for i, label in enumerate(CONFIGURATIONS)]
+
+
+def solutions_table(records: list[dict], nearest: int | None = None) -> str:
+    """A table of :func:`solution_records`, angles in degrees."""
+    header = ['configuration'] + [f'theta{i} (deg)' for i in range(1, 7)] + [
+        'status', 'pos err (m)', 'rot err (rad)']
+    rows = [[r['configuration']] + [f'{v:.6f}' for v in np.degrees(r['q_rad'])]
+            + [r['status'], f"{r['position_error_m']:.2e}", f"{r['orientation_error_rad']:.2e}"]
+            for r in records]
+    text = table(header, rows)
+    if nearest is not None:
+        text += f'\nnearest to the seed: {CONFIGURATIONS[nearest]}'
+    return text
+
+
+def peaks_table(summary: list[dict]) -> str:
+    """Peak |tau| per term and speed (N m), with the ratio of the last speed to the first."""
+    low, high = summary[0], summary[-1]
+    header = ['term'] + [f"{s['peak_speed']:g} m/s" for s in summary] + ['ratio']
+    rows = [[name] + [f"{s['peaks'][name]:.4f}" for s in summary]
+            + [f"{high['peaks'][name] / low['peaks'][name]:.6f}"] for name in PEAK_TERMS]
+    durations = ', '.join(f"{s['duration']:.4f} s at {s['peak_speed']:g} m/s" for s in summary)
+    return table(header, rows) + f'\ndurations: {durations}'

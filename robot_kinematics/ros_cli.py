@@ -1,0 +1,110 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+The ROS subcommands of ``robot-kinematics``, for users without ros2cli.
+
+``ros solve`` calls ``solve_ik``, ``ros echo-torques`` prints ``joint_torques``
+as a table, ``ros up`` runs the three nodes in one process. They use the
+environment's ROS_DOMAIN_ID like any ROS 2 tool.
+"""
+
+import json
+
+import numpy as np
+import rclpy
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+
+from robot_kinematics import report, ros_client
+from robot_kinematics.core.dynamics import TERM_NAMES
+from robot_kinematics.nodes.dynamics_node import DynamicsNode
+from robot_kinematics.nodes.ik_service_node import IKServiceNode
+from robot_kinematics.nodes.trajectory_node import TrajectoryNode
+from robot_kinematics_msgs.srv import SolveIK
+
+
+def response_records(response) -> list[dict]:
+    """A SolveIK response as :func:`robot_kinematics.report.solution_records` dicts."""
+    return [{'configuration': label, 'q_rad': list(solution.position), 'valid': valid,
+             'status': status, 'position_error_m': position_error,
+             'orientation_error_rad': orientation_error}
+            for label, solution, valid, status, position_error, orientation_error in zip(
+                response.configurations, response.solutions, response.valid, response.status,
+                response.position_errors, response.orientation_errors)]
+
+
+def solve(position, quaternion, frame_id: str, seed, timeout: float, as_json: bool):
+    """Call ``solve_ik``; return the CLI result (a table or a dict) and the exit status."""
+    rclpy.init()
+    node = rclpy.create_node('robot_kinematics_solve')
+    try:
+        client = node.create_client(SolveIK, 'solve_ik')
+        request = ros_client.solve_ik_request(position, quaternion, frame_id, seed)
+        response = ros_client.call(node, client, request, timeout)
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    records = response_records(response)
+    nearest = response.nearest if response.nearest >= 0 else None
+    result = {'success': response.success, 'error_code': response.error_code,
+              'message': response.message, 'solutions': records, 'nearest': nearest}
+    if not as_json:
+        result = (report.solutions_table(records, nearest) if records else '') + (
+            f'\n{response.message}' if records else response.message)
+    return result, 0 if response.success else 1
+
+
+def echo_torques(joint: int, count: int, timeout: float, as_json: bool):
+    """Print ``joint_torques`` as it arrives: one row per message, for one joint (1-based)."""
+    rclpy.init()
+    node = rclpy.create_node('robot_kinematics_echo_torques')
+    collector = ros_client.TorqueCollector(node)
+    header = ['stamp (s)'] + [f'{name} (N m)' for name in TERM_NAMES] + ['total (N m)']
+    shown = 0
+    try:
+        if not as_json:
+            print(f'joint {joint} torque terms on joint_torques')
+            print(report.table(header, []))
+        while count <= 0 or shown < count:
+            collector.wait_for(shown + 1, timeout)
+            message = collector.messages[shown]
+            shown += 1
+            stamp = message.header.stamp.sec + message.header.stamp.nanosec * 1e-9
+            values = [getattr(message, name)[joint - 1] for name in TERM_NAMES]
+            if as_json:
+                print(json.dumps({'stamp_s': stamp, 'joint_names': list(message.joint_names),
+                                  **{name: list(getattr(message, name)) for name in TERM_NAMES},
+                                  'total': list(message.total)}), flush=True)
+            else:
+                row = report.table(header, [[stamp] + values + [message.total[joint - 1]]],
+                                   '{:.4f}').splitlines()[1]
+                print(row, flush=True)
+    except KeyboardInterrupt:
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return None, 0
+
+
+def up(ros_arguments) -> int:
+    """Run the three nodes in one process until Ctrl-C or SIGTERM."""
+    rclpy.init(args=['robot-kinematics', '--ros-args', *ros_arguments])
+    nodes = [IKServiceNode(), TrajectoryNode(), DynamicsNode()]
+    executor = SingleThreadedExecutor()
+    for node in nodes:
+        executor.add_node(node)
+    try:
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        for node in nodes:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+def peaks(messages, joint: int) -> dict:
+    """``max |tau|`` of each term (and the total) of one joint (0-based) over messages."""
+    return {name: float(np.abs([getattr(m, name)[joint] for m in messages]).max())
+            for name in report.PEAK_TERMS}

@@ -1,0 +1,82 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""The ROS subcommands and the DDS demo, run as a user runs them."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from robot_kinematics import processes
+
+pytest.importorskip('robot_kinematics_msgs')
+
+
+def run(*args, env, timeout=60):
+    return subprocess.run([sys.executable, '-m', 'robot_kinematics', *args], env=env,
+                          capture_output=True, text=True, timeout=timeout,
+                          start_new_session=True)
+
+
+@pytest.fixture(scope='module')
+def all_in_one(ros_domain):
+    """``robot-kinematics ros up``: the three nodes in one process, launch-free."""
+    env = processes.isolated_environment(ros_domain)
+    process = subprocess.Popen([sys.executable, '-m', 'robot_kinematics', 'ros', 'up',
+                                '--ros-args', '--params-file', processes.params_file()],
+                               env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                               start_new_session=True)
+    yield env
+    processes.stop(process)
+
+
+def test_ros_solve_prints_the_four_solutions(all_in_one):
+    done = run('ros', 'solve', '--position', '0.518502', '0.163227', '0.341361',
+               '--quaternion', '-0.60954', '0.615192', '0.17101', '0.469846', '--json',
+               '--timeout', '30', env=all_in_one)
+    assert done.returncode == 0, done.stderr
+    result = json.loads(done.stdout)
+    assert result['success'] and len(result['solutions']) == 4
+    # The rounded quaternion still gives Table 1's angles to the rounding.
+    np.testing.assert_allclose(np.degrees(result['solutions'][0]['q_rad']),
+                               [10, 45, -60, -30, 45, 30], atol=1e-3)
+
+
+def test_ros_solve_reports_a_refusal_with_its_reason(all_in_one):
+    done = run('ros', 'solve', '--position', '0.5', '0', '0.3', '--quaternion', '0', '0', '0',
+               '1', '--frame', 'world', '--timeout', '30', env=all_in_one)
+    assert done.returncode == 1
+    assert "frame 'world'" in done.stderr and 'Traceback' not in done.stderr
+
+
+def test_ros_echo_torques_prints_rows(all_in_one):
+    done = run('ros', 'echo-torques', '--count', '3', '--json', '--timeout', '30', env=all_in_one)
+    assert done.returncode == 0, done.stderr
+    rows = [json.loads(line) for line in done.stdout.splitlines()]
+    assert len(rows) == 3 and rows[0]['joint_names'] == ['joint_1', 'joint_2', 'joint_3']
+    for row in rows:
+        terms = ('effective_inertia', 'coupling_inertia', 'actuator_inertia', 'centripetal',
+                 'coriolis', 'gravity')
+        np.testing.assert_allclose(sum(np.array(row[name]) for name in terms), row['total'],
+                                   atol=1e-12)
+
+
+def test_ros_solve_without_a_service_times_out_cleanly(ros_domain):
+    env = processes.isolated_environment((ros_domain + 50) % 100 + 1)
+    done = run('ros', 'solve', '--position', '0.5', '0', '0.3', '--quaternion', '0', '0', '0',
+               '1', '--timeout', '1', env=env)
+    assert done.returncode == 2
+    assert 'not available' in done.stderr and len(done.stderr.splitlines()) == 1
+
+
+def test_the_demo_runs_the_experiment_over_dds(ros_domain):
+    done = run('demo', env=processes.isolated_environment(ros_domain), timeout=120)
+    assert done.returncode == 0, done.stdout + done.stderr
+    lines = done.stdout.splitlines()
+    assert sum(' OK ' in line for line in lines) == 4
+    ratios = {line.split()[0]: float(line.split()[-1]) for line in lines
+              if line.split() and line.split()[0] in ('coriolis', 'gravity', 'effective_inertia')}
+    assert ratios == pytest.approx({'coriolis': 4.0, 'gravity': 1.0, 'effective_inertia': 4.0},
+                                   rel=1e-6)
