@@ -12,6 +12,7 @@ test: venv
 
 bench: venv
 	@.venv/bin/python bench/run_all.py
+	@.venv/bin/python bench/bench_ros.py
 
 clean:
 	rm -rf .venv build install log

@@ -7,9 +7,10 @@ ROS subcommands, the demo and the integration tests.
 """
 
 import time
+import weakref
 
 from geometry_msgs.msg import PoseStamped
-import rclpy
+from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 from rclpy.parameter_client import AsyncParameterClient
 from sensor_msgs.msg import JointState
@@ -37,13 +38,32 @@ def solve_ik_request(position, quaternion_xyzw, frame_id: str = 'base_link',
     return request
 
 
+_EXECUTORS = weakref.WeakKeyDictionary()
+
+
+def executor_for(node) -> SingleThreadedExecutor:
+    """
+    One executor per node, kept for the node's life.
+
+    ``rclpy.spin_once(node)`` adds the node to the global executor and removes
+    it again on every call, which costs more than taking a small message;
+    a kept executor takes whatever is ready without that.
+    """
+    if node not in _EXECUTORS:
+        executor = SingleThreadedExecutor(context=node.context)
+        executor.add_node(node)
+        _EXECUTORS[node] = executor
+    return _EXECUTORS[node]
+
+
 def wait_until(node, condition, timeout: float, what: str) -> None:
     """Spin ``node`` until ``condition()`` holds; raise :class:`Timeout` naming ``what``."""
     deadline = time.monotonic() + timeout
+    executor = executor_for(node)
     while not condition():
         if time.monotonic() > deadline:
             raise Timeout(f'timed out after {timeout:g} s waiting for {what}')
-        rclpy.spin_once(node, timeout_sec=0.05)
+        executor.spin_once(timeout_sec=0.05)
 
 
 def call(node, client, request, timeout: float = 10.0):
@@ -70,13 +90,26 @@ def _nanoseconds(stamp) -> int:
 
 
 class TorqueCollector:
-    """Subscribes to ``joint_torques`` and keeps every message received."""
+    """
+    Subscribes to ``joint_torques`` and keeps every message received.
+
+    A trajectory arrives as a burst of one message per point. rclpy's executor
+    takes one message per wait (about 0.1 ms each), so the callback drains the
+    rest of the burst directly from the subscription, as the executor itself
+    takes a message.
+    """
 
     def __init__(self, node, topic: str = 'joint_torques'):
         self.messages: list[JointTorques] = []
         self._node = node
-        self.subscription = node.create_subscription(JointTorques, topic, self.messages.append,
-                                                     STREAM)
+        self.subscription = node.create_subscription(JointTorques, topic, self._receive, STREAM)
+
+    def _receive(self, message: JointTorques) -> None:
+        self.messages.append(message)
+        handle = self.subscription.handle
+        with handle:
+            while (taken := handle.take_message(JointTorques, False)) is not None:
+                self.messages.append(taken[0])
 
     def wait_for(self, count: int, timeout: float = 10.0) -> list[JointTorques]:
         """Spin until ``count`` messages are in; return them."""

@@ -1,0 +1,110 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Benchmarks of the nodes over Fast DDS on loopback: ``make bench``.
+
+1. ``solve_ik`` round trips from one client, one call at a time: p50 and p99
+   latency, and the sustained call rate.
+2. End to end: a 1,000-point trajectory published to ``dynamics_node``
+   (playback as fast as possible) until its last ``joint_torques`` message is
+   received.
+
+Each node runs in its own process on a private domain with localhost discovery.
+"""
+
+import os
+import sys
+import time
+
+import numpy as np
+
+from robot_kinematics import processes
+
+CALLS = 3000
+TRAJECTORY_POINTS = 1000
+END_TO_END_REPEATS = 10
+
+
+def main():
+    domain = processes.private_domain_id()
+    env = processes.isolated_environment(domain)
+    os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')})
+    started = [processes.start_node(name, env=env)
+               for name in ('ik_service_node', 'dynamics_node')]
+    import rclpy
+    rclpy.init()
+    node = rclpy.create_node('bench_client')
+    try:
+        service_latency(node)
+        end_to_end(node)
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+        for process in started:
+            processes.stop(process)
+
+
+def service_latency(node):
+    from robot_kinematics import ros_client
+    from robot_kinematics_msgs.srv import SolveIK
+    client = node.create_client(SolveIK, 'solve_ik')
+    executor = ros_client.executor_for(node)
+    request = ros_client.solve_ik_request([0.5185019, 0.1632274, 0.3413613],
+                                          [-0.6095402, 0.6151917, 0.1710101, 0.4698463])
+    for _ in range(100):
+        ros_client.call(node, client, request, 30.0)
+    latencies = np.empty(CALLS)
+    start = time.perf_counter()
+    for k in range(CALLS):
+        sent = time.perf_counter()
+        future = client.call_async(request)
+        while not future.done():
+            executor.spin_once(timeout_sec=1.0)
+        latencies[k] = time.perf_counter() - sent
+    elapsed = time.perf_counter() - start
+    p50, p99 = np.percentile(latencies, [50, 99]) * 1e3
+    print(f'solve_ik round trip over {CALLS} calls: p50 {p50:.3f} ms (target < 2 ms), '
+          f'p99 {p99:.3f} ms (target < 10 ms), max {latencies.max() * 1e3:.3f} ms')
+    print(f'solve_ik sustained rate, one call at a time: {CALLS / elapsed:,.0f} calls/s '
+          f'(target >= 500)')
+
+
+def end_to_end(node):
+    from std_msgs.msg import Header
+    from trajectory_msgs.msg import JointTrajectory
+    from robot_kinematics import conversions, ros_client
+    from robot_kinematics.core.models import ThreeLinkArm
+    from robot_kinematics.core.trajectory import move_duration, straight_line
+    from robot_kinematics.nodes.qos import LATCHED
+    from robot_kinematics.paper import LINE_END, LINE_START
+    period = move_duration(LINE_START, LINE_END, 1.0) / (TRAJECTORY_POINTS - 1)
+    move = straight_line(ThreeLinkArm(), LINE_START, LINE_END, 1.0, period)
+    assert len(move.time) == TRAJECTORY_POINTS
+    publisher = node.create_publisher(JointTrajectory, 'joint_trajectory', LATCHED)
+    collector = ros_client.TorqueCollector(node)
+    executor = ros_client.executor_for(node)
+    ros_client.wait_until(node, lambda: publisher.get_subscription_count() > 0
+                          and collector.subscription.get_publisher_count() > 0, 30.0,
+                          'the dynamics node')
+    time.sleep(1.0)  # both directions of discovery settled before timing starts
+    results = []
+    for _ in range(END_TO_END_REPEATS):
+        header = Header(stamp=node.get_clock().now().to_msg())
+        trajectory = conversions.trajectory_message(header, ThreeLinkArm().joint_names, move)
+        last_stamp = conversions.time_after(header.stamp, float(move.time[-1]))
+        collector.messages.clear()
+        sent = time.perf_counter()
+        publisher.publish(trajectory)
+        while not any(m.header.stamp == last_stamp for m in collector.messages[-5:]):
+            executor.spin_once(timeout_sec=1.0)
+        results.append(time.perf_counter() - sent)
+        count = sum(1 for m in collector.messages if m.header.stamp.sec >= header.stamp.sec)
+    results = np.array(results) * 1e3
+    print(f'end to end, {TRAJECTORY_POINTS}-point trajectory to its last joint_torques message '
+          f'(as fast as possible, {END_TO_END_REPEATS} runs): median {np.median(results):.1f} ms, '
+          f'best {results.min():.1f} ms, worst {results.max():.1f} ms (target < 100 ms); '
+          f'{count} messages received in the last run')
+
+
+if __name__ == '__main__':
+    sys.exit(main())

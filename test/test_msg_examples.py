@@ -1,0 +1,76 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""Every YAML body in msg_examples/ does what its comment says, against the real nodes."""
+
+import importlib
+import pathlib
+import re
+
+import pytest
+import yaml
+
+ros_client = pytest.importorskip('robot_kinematics.ros_client')
+from robot_kinematics.nodes.qos import LATCHED  # noqa: E402
+from robot_kinematics_msgs.srv import SolveIK  # noqa: E402
+from trajectory_msgs.msg import JointTrajectory  # noqa: E402
+
+EXAMPLES = pathlib.Path(__file__).resolve().parents[1] / 'msg_examples'
+
+
+def message_from(cls, fields: dict):
+    """Fill a message from a YAML mapping, as ``ros2 topic pub`` does."""
+    message = cls()
+    types = message.get_fields_and_field_types()
+    for name, value in fields.items():
+        kind = types[name]
+        if isinstance(value, dict):
+            setattr(message, name, message_from(type(getattr(message, name)), value))
+        elif isinstance(value, list) and value and isinstance(value[0], dict):
+            package, _, element = re.match(r'sequence<(.+)>', kind).group(1).partition('/')
+            element_cls = getattr(importlib.import_module(f'{package}.msg'), element)
+            setattr(message, name, [message_from(element_cls, item) for item in value])
+        else:
+            setattr(message, name, [float(v) for v in value] if kind.startswith(
+                'sequence<double') else value)
+    return message
+
+
+@pytest.fixture(scope='module')
+def nodes(launch):
+    return {'ik': launch('ik_service_node'), 'dynamics': launch('dynamics_node')}
+
+
+@pytest.mark.parametrize('name, code', [
+    ('solve_ik_table1.yaml', 'SUCCESS'),
+    ('solve_ik_table1_seeded.yaml', 'SUCCESS'),
+    ('solve_ik_wrong_frame.yaml', 'FRAME_TRANSFORM_FAILURE'),
+    ('solve_ik_unreachable.yaml', 'NO_IK_SOLUTION'),
+    ('solve_ik_bad_quaternion.yaml', 'INVALID_GOAL_CONSTRAINTS'),
+])
+def test_solve_ik_examples(client_node, nodes, name, code):
+    request = message_from(SolveIK.Request, yaml.safe_load((EXAMPLES / name).read_text()))
+    client = client_node.create_client(SolveIK, 'solve_ik')
+    response = ros_client.call(client_node, client, request, timeout=20.0)
+    assert response.error_code == getattr(SolveIK.Response, code), response.message
+    if 'seeded' in name:
+        assert response.configurations[response.nearest] == 'back_elbow_up'
+
+
+@pytest.mark.parametrize('name, words', [
+    ('joint_trajectory_three_points.yaml', 'publishing the torques of a 3-point trajectory'),
+    ('joint_trajectory_positions_only.yaml', 'derived them from the positions'),
+    ('joint_trajectory_unknown_joint.yaml', "rejected a trajectory: joints ['joint_1', 'joint_2', "
+                                            "'elbow']"),
+])
+def test_joint_trajectory_examples(client_node, nodes, name, words):
+    trajectory = message_from(JointTrajectory, yaml.safe_load((EXAMPLES / name).read_text()))
+    publisher = client_node.create_publisher(JointTrajectory, 'joint_trajectory', LATCHED)
+    try:
+        ros_client.wait_until(client_node, lambda: publisher.get_subscription_count() > 0, 20.0,
+                              'the dynamics node to subscribe')
+        publisher.publish(trajectory)
+        log = nodes['dynamics'].log_path
+        ros_client.wait_until(client_node, lambda: words in log.read_text(), 20.0,
+                              f'the dynamics node to log {words!r}')
+    finally:
+        client_node.destroy_publisher(publisher)
