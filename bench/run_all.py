@@ -20,8 +20,8 @@ import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from robot_kinematics.core import (forward_kinematics, joint_torque_terms, SixLinkArm,  # noqa: E402
-                                   solve_ik, straight_line, ThreeLinkArm)
+from robot_kinematics.core import (  # noqa: E402
+    forward_kinematics, joint_torque_terms, SixLinkArm, solve_ik, straight_line, ThreeLinkArm)
 
 
 def best_time(function, repeats: int) -> float:

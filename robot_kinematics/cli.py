@@ -53,7 +53,8 @@ def _joints(args, name: str, required: bool = True):
 
 def _add_joint_flags(parser, name: str, count: int, help_text: str):
     group = parser.add_mutually_exclusive_group()
-    group.add_argument(f'--{name}', type=float, nargs=count, metavar='RAD', help=help_text + ', rad')
+    group.add_argument(f'--{name}', type=float, nargs=count, metavar='RAD',
+                       help=help_text + ', rad')
     group.add_argument(f'--{name}-deg', type=float, nargs=count, metavar='DEG',
                        help=help_text + ', deg')
 
@@ -143,12 +144,12 @@ def _experiment(args):
     torques = paper.joint_torque_peaks(profile=args.profile, elbow=args.elbow)
     if args.json:
         return {'table1': table1, 'joint2_torque_peaks': torques}
-    return table1_text(table1['solutions']) + '\n\n' + torque_peaks_text(torques, args.profile,
-                                                                        args.elbow)
+    return '\n\n'.join([table1_text(table1['solutions']),
+                        torque_peaks_text(torques, args.profile, args.elbow)])
 
 
 def table1_text(records: list[dict]) -> str:
-    """Table 1's heading and its four solutions."""
+    """Format Table 1's four solutions with their heading."""
     q_text = ', '.join(f'{v:g}' for v in paper.TABLE1_Q_DEG)
     arm = SixLinkArm()
     return (f'Table 1: the four IK solutions of the 6-link arm for ({q_text}) deg\n'
@@ -157,14 +158,14 @@ def table1_text(records: list[dict]) -> str:
 
 
 def torque_peaks_text(summary: list[dict], profile: str, elbow: str) -> str:
-    """The joint-2 torque summary's heading and table."""
+    """Format the joint-2 torque summary with its heading."""
     return (f'Joint 2 torque terms on the straight line {paper.LINE_START} -> {paper.LINE_END} m '
             f'({profile} profile, elbow {elbow}): peak |tau| in N m\n'
             + report.peaks_table(summary))
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The argument parser of ``robot-kinematics``."""
+    """Build the argument parser of ``robot-kinematics``."""
     parser = _Parser(prog='robot-kinematics', description=__doc__.split('\n\n')[0].strip())
     commands = parser.add_subparsers(dest='command', required=True, parser_class=_Parser)
 

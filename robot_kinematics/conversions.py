@@ -14,45 +14,44 @@ from builtin_interfaces.msg import Duration, Time
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 import numpy as np
-from sensor_msgs.msg import JointState
-from std_msgs.msg import Header
-from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
-
 from robot_kinematics.core.dynamics import TERM_NAMES, TorqueTerms
 from robot_kinematics.core.ik6 import CONFIGURATIONS, IKStatus
 from robot_kinematics.core.rotations import pose_matrices
 from robot_kinematics.core.trajectory import LineTrajectory
 from robot_kinematics_msgs.msg import JointTorques
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Header
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 NANOSECONDS = 1_000_000_000
 
 
 def seconds_from_time(stamp) -> float:
-    """``builtin_interfaces`` Time or Duration to seconds."""
+    """Convert a ``builtin_interfaces`` Time or Duration to seconds."""
     return stamp.sec + stamp.nanosec * 1e-9
 
 
 def duration_from_seconds(seconds: float) -> Duration:
-    """Seconds (>= 0) to a ``builtin_interfaces/Duration``."""
+    """Convert seconds (>= 0) to a ``builtin_interfaces/Duration``."""
     total = int(round(seconds * NANOSECONDS))
     return Duration(sec=total // NANOSECONDS, nanosec=total % NANOSECONDS)
 
 
 def time_after(stamp: Time, seconds: float) -> Time:
-    """The ``builtin_interfaces/Time`` that is ``seconds`` after ``stamp``."""
+    """Return the ``builtin_interfaces/Time`` that is ``seconds`` after ``stamp``."""
     total = stamp.sec * NANOSECONDS + stamp.nanosec + int(round(seconds * NANOSECONDS))
     return Time(sec=total // NANOSECONDS, nanosec=total % NANOSECONDS)
 
 
 def matrix_from_pose(pose: PoseStamped) -> np.ndarray:
-    """``T_base_tool`` (4x4) of a PoseStamped; ValueError for NaN or a non-unit quaternion."""
+    """Return ``T_base_tool`` (4x4) of a PoseStamped; ValueError for NaN or a bad quaternion."""
     p, o = pose.pose.position, pose.pose.orientation
     return pose_matrices([p.x, p.y, p.z], [o.x, o.y, o.z, o.w])
 
 
 def seed_positions(seed: JointState, joint_names) -> np.ndarray | None:
     """
-    Seed joint positions (rad) in the order of ``joint_names``, or None for no seed.
+    Read seed joint positions (rad) in the order of ``joint_names``, or None for no seed.
 
     An empty seed means none; unnamed positions are taken in solver order.
     """
@@ -72,13 +71,13 @@ def seed_positions(seed: JointState, joint_names) -> np.ndarray | None:
 
 
 def joint_state(header: Header, names, positions=(), efforts=()) -> JointState:
-    """A JointState with the given names, positions (rad) and efforts (N m)."""
+    """Build a JointState with the given names, positions (rad) and efforts (N m)."""
     return JointState(header=header, name=list(names), position=array('d', positions),
                       effort=array('d', efforts))
 
 
 def trajectory_message(header: Header, joint_names, move: LineTrajectory) -> JointTrajectory:
-    """The joint-space trajectory of a sampled move: positions, velocities, accelerations."""
+    """Build the joint-space trajectory of a sampled move: positions, velocities, accelerations."""
     points = [JointTrajectoryPoint(positions=array('d', q), velocities=array('d', qd),
                                    accelerations=array('d', qdd),
                                    time_from_start=duration_from_seconds(t))
@@ -88,7 +87,7 @@ def trajectory_message(header: Header, joint_names, move: LineTrajectory) -> Joi
 
 
 def path_message(header: Header, move: LineTrajectory) -> Path:
-    """The tool positions of a move as a ``nav_msgs/Path`` (identity orientations)."""
+    """Build a ``nav_msgs/Path`` of a move's tool positions (identity orientations)."""
     poses = []
     for t, (x, y, z) in zip(move.time.tolist(), move.position.tolist()):
         pose = PoseStamped(header=Header(stamp=time_after(header.stamp, t),
@@ -101,7 +100,7 @@ def path_message(header: Header, move: LineTrajectory) -> Path:
 
 def trajectory_arrays(trajectory: JointTrajectory, joint_names):
     """
-    Times (s) and q, qd, qdd (N, 3) of a trajectory, in the order of ``joint_names``.
+    Read times (s) and q, qd, qdd (N, 3) of a trajectory, in the order of ``joint_names``.
 
     Returns ``(time, q, qd, qdd, derived)``: when every point lacks velocities
     and accelerations, both are derived from the positions by second-order
@@ -113,6 +112,7 @@ def trajectory_arrays(trajectory: JointTrajectory, joint_names):
     ValueError
         For no points, unknown or missing joints, mismatched array lengths,
         NaN or infinite values, or times that do not increase.
+
     """
     names = list(trajectory.joint_names)
     if sorted(names) != sorted(joint_names) or len(set(names)) != len(names):
@@ -160,7 +160,7 @@ def trajectory_arrays(trajectory: JointTrajectory, joint_names):
 
 
 def torque_messages(header: Header, joint_names, time, terms: TorqueTerms) -> list[JointTorques]:
-    """One JointTorques message per point, stamped at ``header.stamp + time``."""
+    """Build one JointTorques message per point, stamped at ``header.stamp + time``."""
     columns = {name: getattr(terms, name).tolist() for name in TERM_NAMES}
     totals = terms.total.tolist()
     names = list(joint_names)

@@ -15,16 +15,19 @@ import os
 import pathlib
 import tempfile
 
+import numpy as np
 import rclpy
-from trajectory_msgs.msg import JointTrajectory
-import yaml
-
 from robot_kinematics import cli, processes, ros_client
 from robot_kinematics.conversions import seconds_from_time
+from robot_kinematics.core.dh import forward_kinematics
+from robot_kinematics.core.models import SixLinkArm
+from robot_kinematics.core.rotations import quaternions_from_matrices
 from robot_kinematics.nodes.qos import LATCHED
 from robot_kinematics.paper import TABLE1_Q_DEG
 from robot_kinematics.ros_cli import peaks, response_records
 from robot_kinematics_msgs.srv import SolveIK
+from trajectory_msgs.msg import JointTrajectory
+import yaml
 
 TIMEOUT = 30.0
 """Longest wait for any one step, s (discovery on loopback takes a few seconds)."""
@@ -39,7 +42,8 @@ def run(domain_id: int | None = None) -> int:
     env = processes.isolated_environment(domain_id)
     os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')})
     params = processes.params_file()
-    settings = yaml.safe_load(pathlib.Path(params).read_text())['trajectory_node']['ros__parameters']
+    settings = yaml.safe_load(pathlib.Path(params).read_text())
+    settings = settings['trajectory_node']['ros__parameters']
     logs = pathlib.Path(tempfile.mkdtemp(prefix='robot_kinematics_demo_'))
     started = [processes.start_node(name, ('--params-file', params), env,
                                     open(logs / f'{name}.log', 'w'))
@@ -66,10 +70,6 @@ def run(domain_id: int | None = None) -> int:
 
 def solve_table1(node) -> list[dict]:
     """Call ``solve_ik`` with the pose of Table 1's configuration."""
-    from robot_kinematics.core.dh import forward_kinematics
-    from robot_kinematics.core.models import SixLinkArm
-    from robot_kinematics.core.rotations import quaternions_from_matrices
-    import numpy as np
     pose = forward_kinematics(SixLinkArm().chain, np.radians(TABLE1_Q_DEG))
     request = ros_client.solve_ik_request(pose[:3, 3], quaternions_from_matrices(pose[:3, :3]))
     response = ros_client.call(node, node.create_client(SolveIK, 'solve_ik'), request, TIMEOUT)

@@ -43,14 +43,23 @@ def joint_torque_peaks(arm: ThreeLinkArm = ThreeLinkArm(), speeds=PEAK_SPEEDS, j
 
     Parameters
     ----------
+    arm : ThreeLinkArm
+        The arm's model.
+    speeds : sequence of float
+        Peak tool speeds, m/s.
     joint : int
         Zero-based joint index; 1 is the paper's joint 2.
+    profile : str
+        Speed profile, one of :data:`~robot_kinematics.core.trajectory.PROFILES`.
+    elbow : str
+        Elbow branch, ``'up'`` or ``'down'``.
 
     Returns
     -------
     list of dict
         Per speed: ``peak_speed`` (m/s), ``duration`` (s) and ``peaks``, a dict
         from term name (and ``total``) to ``max_t |tau(t)|`` in N m.
+
     """
     summary = []
     for speed in speeds:

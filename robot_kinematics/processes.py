@@ -22,7 +22,7 @@ NODE_MODULES = {
 
 
 def params_file() -> str:
-    """The shipped params file: the installed share directory, else the source tree's."""
+    """Find the shipped params file: the installed share directory, else the source tree's."""
     source = pathlib.Path(__file__).resolve().parents[1] / 'config' / 'robot_kinematics.yaml'
     if source.is_file():
         return str(source)
@@ -32,12 +32,12 @@ def params_file() -> str:
 
 
 def private_domain_id() -> int:
-    """A ROS domain id in 1..100 taken from this process id, to stay apart from others."""
+    """Pick a ROS domain id in 1..100 from this process id, to stay apart from others."""
     return 1 + os.getpid() % 100
 
 
 def isolated_environment(domain_id: int) -> dict:
-    """This process's environment on ``domain_id`` with discovery kept to this host."""
+    """Copy this process's environment onto ``domain_id``, discovery kept to this host."""
     env = dict(os.environ)
     env.update(ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
                PYTHONUNBUFFERED='1')

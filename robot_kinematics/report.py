@@ -25,7 +25,7 @@ def table(header: list[str], rows: list[list], floats: str = '{:.6f}') -> str:
 
 
 def solution_records(solutions: IKSolutions) -> list[dict]:
-    """The four solutions of one pose as dicts with the README's JSON keys."""
+    """Turn the four solutions of one pose into dicts with the README's JSON keys."""
     return [{'configuration': label, 'q_rad': solutions.q[i].tolist(),
              'valid': bool(solutions.valid[i]), 'status': IKStatus(solutions.status[i]).name,
              'position_error_m': float(solutions.position_error[i]),
@@ -34,7 +34,7 @@ def solution_records(solutions: IKSolutions) -> list[dict]:
 
 
 def solutions_table(records: list[dict], nearest: int | None = None) -> str:
-    """A table of :func:`solution_records`, angles in degrees."""
+    """Format :func:`solution_records` as a table, angles in degrees."""
     header = ['configuration'] + [f'theta{i} (deg)' for i in range(1, 7)] + [
         'status', 'pos err (m)', 'rot err (rad)']
     rows = [[r['configuration']] + [f'{v:.6f}' for v in np.degrees(r['q_rad'])]
@@ -47,7 +47,7 @@ def solutions_table(records: list[dict], nearest: int | None = None) -> str:
 
 
 def peaks_table(summary: list[dict]) -> str:
-    """Peak |tau| per term and speed (N m), with the ratio of the last speed to the first."""
+    """Tabulate peak |tau| per term and speed (N m), and the last speed's over the first's."""
     low, high = summary[0], summary[-1]
     header = ['term'] + [f"{s['peak_speed']:g} m/s" for s in summary] + ['ratio']
     rows = [[name] + [f"{s['peaks'][name]:.4f}" for s in summary]

@@ -23,7 +23,7 @@ from robot_kinematics_msgs.srv import SolveIK
 
 
 def response_records(response) -> list[dict]:
-    """A SolveIK response as :func:`robot_kinematics.report.solution_records` dicts."""
+    """Turn a SolveIK response into :func:`robot_kinematics.report.solution_records` dicts."""
     return [{'configuration': label, 'q_rad': list(solution.position), 'valid': valid,
              'status': status, 'position_error_m': position_error,
              'orientation_error_rad': orientation_error}
@@ -105,6 +105,6 @@ def up(ros_arguments) -> int:
 
 
 def peaks(messages, joint: int) -> dict:
-    """``max |tau|`` of each term (and the total) of one joint (0-based) over messages."""
+    """Find ``max |tau|`` of each term (and the total) of one joint (0-based) over messages."""
     return {name: float(np.abs([getattr(m, name)[joint] for m in messages]).max())
             for name in report.PEAK_TERMS}

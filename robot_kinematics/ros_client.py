@@ -1,9 +1,10 @@
 # Copyright 2026 The robot_kinematics authors
 # SPDX-License-Identifier: Apache-2.0
 """
-Client side of the nodes, for users without ros2cli: call ``solve_ik``, set a
-node's parameters, collect ``joint_torques``. Used by the ``robot-kinematics``
-ROS subcommands, the demo and the integration tests.
+Client side of the nodes, for users without ros2cli.
+
+Call ``solve_ik``, set a node's parameters, collect ``joint_torques``. Used by
+the ``robot-kinematics`` ROS subcommands, the demo and the integration tests.
 """
 
 import time
@@ -13,11 +14,10 @@ from geometry_msgs.msg import PoseStamped
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 from rclpy.parameter_client import AsyncParameterClient
-from sensor_msgs.msg import JointState
-
 from robot_kinematics.nodes.qos import STREAM
 from robot_kinematics_msgs.msg import JointTorques
 from robot_kinematics_msgs.srv import SolveIK
+from sensor_msgs.msg import JointState
 
 
 class Timeout(RuntimeError):
@@ -26,7 +26,7 @@ class Timeout(RuntimeError):
 
 def solve_ik_request(position, quaternion_xyzw, frame_id: str = 'base_link',
                      seed=None) -> SolveIK.Request:
-    """A SolveIK request for a position (m) and quaternion, with an optional seed (rad)."""
+    """Build a SolveIK request for a position (m) and quaternion, with an optional seed (rad)."""
     pose = PoseStamped()
     pose.header.frame_id = frame_id
     pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = map(float, position)
@@ -80,7 +80,7 @@ def set_parameters(node, target: str, values: dict, timeout: float = 10.0) -> li
     client = AsyncParameterClient(node, target)
     if not client.wait_for_services(timeout_sec=timeout):
         raise Timeout(f'the parameter services of {target} are not available')
-    future = client.set_parameters([Parameter(name, value=value) for name, value in values.items()])
+    future = client.set_parameters([Parameter(name, value=v) for name, v in values.items()])
     wait_until(node, future.done, timeout, f'{target} to set {sorted(values)}')
     return list(future.result().results)
 

@@ -31,7 +31,8 @@ def replacements() -> list[tuple[str, str]]:
 
 def main() -> int:
     if sys.prefix == sys.base_prefix:
-        print('fix_wheel_cmake_paths: run me with the virtual environment\'s python', file=sys.stderr)
+        print("fix_wheel_cmake_paths: run me with the virtual environment's python",
+              file=sys.stderr)
         return 1
     share = pathlib.Path(sys.prefix) / 'share'
     changed = 0

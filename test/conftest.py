@@ -25,7 +25,7 @@ def arm3():
 
 @pytest.fixture(scope='session')
 def ros_domain():
-    """A ROS domain of this test run alone, with discovery kept to this host."""
+    """Give this test run a ROS domain of its own, with discovery kept to this host."""
     import os
     domain = 20 + os.getpid() % 80
     os.environ.update(ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')

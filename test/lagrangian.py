@@ -11,7 +11,8 @@ core's closed forms), velocities from the complex-step derivative, and
 import numpy as np
 
 STEP = 1e-3
-STENCIL = (np.array([1.0, -8.0, 8.0, -1.0]) / (12.0 * STEP), np.array([-2.0, -1.0, 1.0, 2.0]) * STEP)
+STENCIL = (np.array([1.0, -8.0, 8.0, -1.0]) / (12.0 * STEP),
+           np.array([-2.0, -1.0, 1.0, 2.0]) * STEP)
 
 
 def _rz(angle):

@@ -31,10 +31,11 @@ def reference_terms(arm, q, qd, qdd):
     effective = np.array([(lagrangian.torques(no_actuators, q, zero, qdd * e) - gravity)[i]
                           for i, e in enumerate(np.eye(3))])
     coupling = lagrangian.torques(no_actuators, q, zero, qdd) - gravity - effective
-    actuator = lagrangian.torques(arm, q, zero, qdd) - lagrangian.torques(no_actuators, q, zero, qdd)
-    return dict(effective_inertia=effective, coupling_inertia=coupling,
-                actuator_inertia=actuator, centripetal=centripetal, coriolis=coriolis,
-                gravity=gravity)
+    actuator = (lagrangian.torques(arm, q, zero, qdd)
+                - lagrangian.torques(no_actuators, q, zero, qdd))
+    return {'effective_inertia': effective, 'coupling_inertia': coupling,
+            'actuator_inertia': actuator, 'centripetal': centripetal, 'coriolis': coriolis,
+            'gravity': gravity}
 
 
 @pytest.mark.parametrize('arm', [ThreeLinkArm(), ThreeLinkArm(lengths=(0.3, 0.7, 0.2),

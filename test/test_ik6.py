@@ -96,7 +96,8 @@ def test_wrist_singularity_is_flagged_not_nan(arm6):
 def test_shoulder_singularity_is_flagged_not_nan(arm6):
     # Approach a = (sin 0.4, 0, cos 0.4) (0.4 rad about y); wrist point P5 = (0, 0, 0.6).
     approach = np.array([np.sin(0.4), 0.0, np.cos(0.4)])
-    pose = pose_matrices([0.0, 0.0, 0.6] + arm6.le * approach, [0.0, np.sin(0.2), 0.0, np.cos(0.2)])
+    pose = pose_matrices([0.0, 0.0, 0.6] + arm6.le * approach,
+                         [0.0, np.sin(0.2), 0.0, np.cos(0.2)])
     solutions = solve_ik(arm6, pose)
     assert np.isfinite(solutions.q).all()
     assert (solutions.status == IKStatus.SHOULDER_SINGULAR).all()

@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 ros_client = pytest.importorskip('robot_kinematics.ros_client')
-from robot_kinematics.nodes.qos import LATCHED  # noqa: E402
+from robot_kinematics.nodes.qos import LATCHED  # noqa: E402, I100
 from robot_kinematics_msgs.srv import SolveIK  # noqa: E402
 from trajectory_msgs.msg import JointTrajectory  # noqa: E402
 

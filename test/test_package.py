@@ -6,10 +6,9 @@ import pathlib
 import re
 import xml.etree.ElementTree as ET
 
-import yaml
-
 import robot_kinematics
 from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
+import yaml
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 

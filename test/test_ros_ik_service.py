@@ -58,14 +58,14 @@ def test_a_seed_picks_the_nearest_solution(solve, index):
 
 
 @pytest.mark.parametrize('kwargs, code, words', [
-    (dict(frame_id='world'), 'FRAME_TRANSFORM_FAILURE', "frame 'world'"),
-    (dict(position=[math.nan, 0.0, 0.3]), 'INVALID_GOAL_CONSTRAINTS', 'NaN'),
-    (dict(position=[math.inf, 0.0, 0.3]), 'INVALID_GOAL_CONSTRAINTS', 'infinite'),
-    (dict(quaternion=[0.0, 0.0, 0.0, 0.0]), 'INVALID_GOAL_CONSTRAINTS', 'norm 0'),
-    (dict(quaternion=[0.0, 0.0, 0.0, 2.0]), 'INVALID_GOAL_CONSTRAINTS', 'norm 2'),
-    (dict(position=[3.0, 0.0, 0.3]), 'NO_IK_SOLUTION', 'OUT_OF_REACH'),
-    (dict(seed=[0.0] * 5), 'INVALID_ROBOT_STATE', '6 positions'),
-    (dict(seed=[math.nan] * 6), 'INVALID_ROBOT_STATE', 'NaN'),
+    ({'frame_id': 'world'}, 'FRAME_TRANSFORM_FAILURE', "frame 'world'"),
+    ({'position': [math.nan, 0.0, 0.3]}, 'INVALID_GOAL_CONSTRAINTS', 'NaN'),
+    ({'position': [math.inf, 0.0, 0.3]}, 'INVALID_GOAL_CONSTRAINTS', 'infinite'),
+    ({'quaternion': [0.0, 0.0, 0.0, 0.0]}, 'INVALID_GOAL_CONSTRAINTS', 'norm 0'),
+    ({'quaternion': [0.0, 0.0, 0.0, 2.0]}, 'INVALID_GOAL_CONSTRAINTS', 'norm 2'),
+    ({'position': [3.0, 0.0, 0.3]}, 'NO_IK_SOLUTION', 'OUT_OF_REACH'),
+    ({'seed': [0.0] * 5}, 'INVALID_ROBOT_STATE', '6 positions'),
+    ({'seed': [math.nan] * 6}, 'INVALID_ROBOT_STATE', 'NaN'),
 ])
 def test_bad_requests_get_a_clear_answer_and_the_node_stays_up(solve, service_process, kwargs,
                                                                code, words):

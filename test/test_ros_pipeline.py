@@ -11,7 +11,7 @@ from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.trajectory import straight_line
 
 ros_client = pytest.importorskip('robot_kinematics.ros_client')
-from robot_kinematics.conversions import duration_from_seconds  # noqa: E402
+from robot_kinematics.conversions import duration_from_seconds  # noqa: E402, I100
 from robot_kinematics.nodes.qos import LATCHED, STREAM  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint  # noqa: E402
@@ -98,8 +98,8 @@ def test_invalid_parameter_is_rejected_and_the_old_trajectory_kept(client_node, 
 
 
 def test_late_dynamics_node_still_gets_the_trajectory(client_node, launch, trajectories):
-    late = launch('dynamics_node', '-r', '__ns:=/late', '-r', 'joint_trajectory:=/joint_trajectory',
-                  alias='late_dynamics')
+    late = launch('dynamics_node', '-r', '__ns:=/late',
+                  '-r', 'joint_trajectory:=/joint_trajectory', alias='late_dynamics')
     n_points = len(trajectories[-1].points)
     words = f'publishing the torques of a {n_points}-point trajectory'
     ros_client.wait_until(client_node, lambda: words in late.log_path.read_text(), 30.0,
@@ -137,8 +137,8 @@ def publish_trajectory(node, trajectory):
 
 
 def point(k, **fields):
-    values = dict(positions=[0.1, 0.2, -0.3], velocities=[0.0] * 3, accelerations=[0.0] * 3,
-                  time_from_start=duration_from_seconds(0.1 * k))
+    values = {'positions': [0.1, 0.2, -0.3], 'velocities': [0.0] * 3,
+              'accelerations': [0.0] * 3, 'time_from_start': duration_from_seconds(0.1 * k)}
     values.update(fields)
     return JointTrajectoryPoint(**values)
 

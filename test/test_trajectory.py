@@ -66,15 +66,15 @@ def test_paper_findings_hold_at_both_speeds(arm3):
 
 
 @pytest.mark.parametrize('kwargs, message', [
-    (dict(peak_speed=0.0), 'peak_speed'),
-    (dict(peak_speed=np.nan), 'peak_speed'),
-    (dict(end=paper.LINE_START), 'differ'),
-    (dict(period=-1.0), 'period'),
-    (dict(profile='sine'), 'profile'),
-    (dict(end=(0.4, 0.25, 0.9)), r'leaves the usable workspace at t = .* point \d+'),
+    ({'peak_speed': 0.0}, 'peak_speed'),
+    ({'peak_speed': np.nan}, 'peak_speed'),
+    ({'end': paper.LINE_START}, 'differ'),
+    ({'period': -1.0}, 'period'),
+    ({'profile': 'sine'}, 'profile'),
+    ({'end': (0.4, 0.25, 0.9)}, r'leaves the usable workspace at t = .* point \d+'),
 ])
 def test_bad_moves_are_rejected_with_a_reason(arm3, kwargs, message):
-    args = dict(start=paper.LINE_START, end=paper.LINE_END, peak_speed=0.5, period=0.01)
+    args = {'start': paper.LINE_START, 'end': paper.LINE_END, 'peak_speed': 0.5, 'period': 0.01}
     args.update(kwargs)
     with pytest.raises(ValueError, match=message):
         straight_line(arm3, **args)

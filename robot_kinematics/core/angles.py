@@ -8,10 +8,10 @@ from robot_kinematics.core.backend import ARRAY
 
 
 def wrap_to_pi(angle, xp=ARRAY):
-    """
+    r"""
     Wrap angles to the half-open interval (-pi, pi].
 
-    .. math:: w = x - 2\\pi \\lceil (x - \\pi) / 2\\pi \\rceil
+    .. math:: w = x - 2\pi \lceil (x - \pi) / 2\pi \rceil
 
     ``angle`` is a float (with ``xp=SCALAR``) or array_like.
     """

@@ -1,6 +1,6 @@
 # Copyright 2026 The robot_kinematics authors
 # SPDX-License-Identifier: Apache-2.0
-"""
+r"""
 Kinematics of the 3-link arm (paper section 3, SPEC 2).
 
 Units: metres, radians, seconds; positions in the base frame. With
@@ -8,8 +8,8 @@ Units: metres, radians, seconds; positions in the base frame. With
 
 .. math::
 
-    p = (\\rho \\cos\\theta_1, \\; \\rho \\sin\\theta_1, \\;
-         l_1 + l_2 \\sin\\theta_2 + l_3 \\sin(\\theta_2 + \\theta_3))
+    p = (\rho \cos\theta_1, \; \rho \sin\theta_1, \;
+         l_1 + l_2 \sin\theta_2 + l_3 \sin(\theta_2 + \theta_3))
 
 and the tool velocity and acceleration are ``v = J qd`` and
 ``a = J qdd + Jdot qd``.
@@ -42,6 +42,8 @@ def tool_position(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
 
     Parameters
     ----------
+    arm : ThreeLinkArm
+        The arm's model.
     q : array_like, shape (N, 3)
         Joint angles, rad.
 
@@ -49,6 +51,7 @@ def tool_position(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
     -------
     numpy.ndarray, shape (N, 3)
         Tool positions, m.
+
     """
     c1, s1, rho, height, _, _ = _trig(arm, finite_array(q, 'q', (3,)).reshape(-1, 3))
     return np.stack([rho * c1, rho * s1, arm.lengths[0] + height], axis=-1)
@@ -60,9 +63,12 @@ def joint_angles(arm: ThreeLinkArm, position: npt.ArrayLike, elbow: str = 'up') 
 
     Parameters
     ----------
+    arm : ThreeLinkArm
+        The arm's model.
     position : array_like, shape (N, 3)
         Tool positions, m.
     elbow : {'up', 'down'}
+        Elbow branch, ``'up'`` (theta3 <= 0) or ``'down'``.
 
     Returns
     -------
@@ -73,6 +79,7 @@ def joint_angles(arm: ThreeLinkArm, position: npt.ArrayLike, elbow: str = 'up') 
     ------
     SampleError
         When a point is out of reach, naming the first such point.
+
     """
     if elbow not in ELBOWS:
         raise ValueError(f"elbow must be 'up' or 'down', got {elbow!r}")
@@ -83,8 +90,9 @@ def joint_angles(arm: ThreeLinkArm, position: npt.ArrayLike, elbow: str = 'up') 
     cos3 = (reach ** 2 + height ** 2 - l2 ** 2 - l3 ** 2) / (2.0 * l2 * l3)
     index = first_bad(np.abs(cos3) > 1.0)
     if index is not None:
-        raise SampleError(index, f'point {index} {position[index].tolist()} m is out of reach: its '
-                         f'distance from the shoulder must lie in [{abs(l2 - l3):g}, {l2 + l3:g}] m')
+        raise SampleError(index, f'point {index} {position[index].tolist()} m is out of reach: '
+                          f'its distance from the shoulder must lie in '
+                          f'[{abs(l2 - l3):g}, {l2 + l3:g}] m')
     theta3 = np.arccos(cos3) * (-1.0 if elbow == 'up' else 1.0)
     theta2 = (np.arctan2(height, reach)
               - np.arctan2(l3 * np.sin(theta3), l2 + l3 * np.cos(theta3)))
@@ -97,6 +105,8 @@ def jacobian(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
 
     Parameters
     ----------
+    arm : ThreeLinkArm
+        The arm's model.
     q : array_like, shape (N, 3)
         Joint angles, rad.
 
@@ -104,6 +114,7 @@ def jacobian(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
     -------
     numpy.ndarray, shape (N, 3, 3)
         ``J[n, i, j] = d p_i / d q_j``, m/rad.
+
     """
     q = finite_array(q, 'q', (3,)).reshape(-1, 3)
     c1, s1, rho, height, c23, s23 = _trig(arm, q)
@@ -121,6 +132,8 @@ def jacobian_derivative(arm: ThreeLinkArm, q: npt.ArrayLike, qd: npt.ArrayLike) 
 
     Parameters
     ----------
+    arm : ThreeLinkArm
+        The arm's model.
     q, qd : array_like, shape (N, 3)
         Joint angles (rad) and velocities (rad/s).
 
@@ -128,6 +141,7 @@ def jacobian_derivative(arm: ThreeLinkArm, q: npt.ArrayLike, qd: npt.ArrayLike) 
     -------
     numpy.ndarray, shape (N, 3, 3)
         m/(rad s).
+
     """
     q = finite_array(q, 'q', (3,)).reshape(-1, 3)
     qd = finite_array(qd, 'qd', (3,)).reshape(-1, 3)
@@ -149,15 +163,17 @@ def jacobian_derivative(arm: ThreeLinkArm, q: npt.ArrayLike, qd: npt.ArrayLike) 
 
 def joint_rates(arm: ThreeLinkArm, q: npt.ArrayLike, tool_velocity: npt.ArrayLike,
                 tool_acceleration: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
-    """
+    r"""
     Joint velocities and accelerations that give a tool velocity and acceleration.
 
     .. math::
 
-        \\dot q = J^{-1} v, \\qquad \\ddot q = J^{-1} (a - \\dot J \\dot q)
+        \dot q = J^{-1} v, \qquad \ddot q = J^{-1} (a - \dot J \dot q)
 
     Parameters
     ----------
+    arm : ThreeLinkArm
+        The arm's model.
     q : array_like, shape (N, 3)
         Joint angles, rad.
     tool_velocity, tool_acceleration : array_like, shape (N, 3)
@@ -173,14 +189,15 @@ def joint_rates(arm: ThreeLinkArm, q: npt.ArrayLike, tool_velocity: npt.ArrayLik
     SampleError
         At a kinematic singularity (tool on the base axis or elbow stretched),
         naming the first singular sample.
+
     """
     J = jacobian(arm, q)
     _, l2, l3 = arm.lengths
     conditioning = np.abs(np.linalg.det(J)) / (l2 * l3 * (l2 + l3))
     index = first_bad(conditioning < SINGULARITY_TOLERANCE)
     if index is not None:
-        raise SampleError(index, f'sample {index} is at a kinematic singularity (tool on the base axis '
-                         f'or elbow stretched): joint rates are undefined')
+        raise SampleError(index, f'sample {index} is at a kinematic singularity (tool on the '
+                          f'base axis or elbow stretched): joint rates are undefined')
     velocity = finite_array(tool_velocity, 'tool_velocity', (3,)).reshape(-1, 3)
     acceleration = finite_array(tool_acceleration, 'tool_acceleration', (3,)).reshape(-1, 3)
     qd = np.linalg.solve(J, velocity[..., None])[..., 0]

@@ -18,13 +18,13 @@ import numpy as np
 
 
 def _array_cos_sin(angle):
-    """
+    r"""
     Cosine and sine of an array from one half-angle tangent.
 
     .. math::
 
-        t = \\tan(x / 2), \\quad \\cos x = \\frac{2}{1 + t^2} - 1, \\quad
-        \\sin x = \\frac{2 t}{1 + t^2}
+        t = \tan(x / 2), \quad \cos x = \frac{2}{1 + t^2} - 1, \quad
+        \sin x = \frac{2 t}{1 + t^2}
 
     Accurate to about one ulp of ``max(1, |x|)``, also near ``x = pi`` where
     ``t`` is large. NumPy vectorises float64 ``tan`` with SIMD where its

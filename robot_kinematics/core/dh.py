@@ -1,6 +1,6 @@
 # Copyright 2026 The robot_kinematics authors
 # SPDX-License-Identifier: Apache-2.0
-"""
+r"""
 Serial chains of revolute joints in standard Denavit-Hartenberg form.
 
 Units: metres and radians. Each link transform follows R. P. Paul's
@@ -8,7 +8,7 @@ convention, the one the paper cites:
 
 .. math::
 
-    A_i = R_z(\\theta_i) \\, T_z(d_i) \\, T_x(a_i) \\, R_x(\\alpha_i)
+    A_i = R_z(\theta_i) \, T_z(d_i) \, T_x(a_i) \, R_x(\alpha_i)
 
 and the tool pose is ``T_base_tool = A_1 ... A_n = [n o a p]``: its columns
 are the tool's normal, orientation and approach vectors and its position,
@@ -39,6 +39,7 @@ class DHChain:
         One name per joint, in chain order.
     twists : tuple of (float, float)
         ``(cos alpha_i, sin alpha_i)``, derived; exact for multiples of 90 deg.
+
     """
 
     d: tuple[float, ...]
@@ -49,16 +50,16 @@ class DHChain:
 
     def __post_init__(self):
         n = len(self.joint_names)
-        for field in ('d', 'a', 'alpha'):
-            values = np.asarray(getattr(self, field), dtype=np.float64)
+        for name in ('d', 'a', 'alpha'):
+            values = np.asarray(getattr(self, name), dtype=np.float64)
             if values.shape != (n,) or not np.isfinite(values).all():
-                raise ValueError(f'DH {field} must hold {n} finite numbers, got {values}')
-            object.__setattr__(self, field, tuple(float(v) for v in values))
+                raise ValueError(f'DH {name} must hold {n} finite numbers, got {values}')
+            object.__setattr__(self, name, tuple(float(v) for v in values))
         object.__setattr__(self, 'twists', tuple(_twist(alpha) for alpha in self.alpha))
 
     @property
     def n_joints(self) -> int:
-        """Number of joints."""
+        """Count the joints."""
         return len(self.joint_names)
 
 
@@ -77,6 +78,7 @@ def forward_kinematics(chain: DHChain, q: npt.ArrayLike) -> np.ndarray:
     Parameters
     ----------
     chain : DHChain
+        The DH table.
     q : array_like, shape (..., n_joints)
         Joint angles in radians.
 
@@ -84,6 +86,7 @@ def forward_kinematics(chain: DHChain, q: npt.ArrayLike) -> np.ndarray:
     -------
     numpy.ndarray, shape (..., 4, 4)
         Homogeneous transforms from the tool frame to the base frame.
+
     """
     q_rad, lead = batch(finite_array(q, 'q', (chain.n_joints,)), 1)
     x_axis, y_axis, z_axis, position = compose(chain, np.ascontiguousarray(q_rad.T))
@@ -102,6 +105,7 @@ def compose(chain: DHChain, q_columns, xp=ARRAY):
     Parameters
     ----------
     chain : DHChain
+        The DH table.
     q_columns : sequence of n_joints floats, or array of shape (n_joints, ...)
         ``q_columns[i]`` holds joint i's angle (rad) of every sample.
     xp : namespace
@@ -118,6 +122,7 @@ def compose(chain: DHChain, q_columns, xp=ARRAY):
     ``R Rz(theta) Rx(alpha)`` rotates the x and y axes by theta and then the
     y and z axes by alpha; the origin moves by ``d z_{i-1} + a x_i``. The
     first link starts from the identity.
+
     """
     cos_q, sin_q = xp.cos_sin_many(q_columns)
     c, s = cos_q[0], sin_q[0]

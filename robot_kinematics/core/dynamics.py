@@ -1,14 +1,14 @@
 # Copyright 2026 The robot_kinematics authors
 # SPDX-License-Identifier: Apache-2.0
-"""
+r"""
 Joint torques of the 3-link point-mass arm, term by term (paper eq. 3.3, SPEC 2).
 
 Units: rad, rad/s, rad/s^2, N m. The torque of joint i is
 
 .. math::
 
-    F_i = D_{ii} \\ddot q_i + \\sum_{j \\ne i} D_{ij} \\ddot q_j + I_{ai} \\ddot q_i
-        + \\sum_j D_{ijj} \\dot q_j^2 + \\sum_{j<k} D_{ijk} \\dot q_j \\dot q_k + D_i
+    F_i = D_{ii} \ddot q_i + \sum_{j \ne i} D_{ij} \ddot q_j + I_{ai} \ddot q_i
+        + \sum_j D_{ijj} \dot q_j^2 + \sum_{j<k} D_{ijk} \dot q_j \dot q_k + D_i
 
 (effective inertia, coupling inertia, actuator inertia, centripetal, Coriolis,
 gravity), with ``D_ijk`` for ``j < k`` the whole coefficient of
@@ -37,6 +37,7 @@ class TorqueTerms:
     Attributes
     ----------
     effective_inertia, coupling_inertia, actuator_inertia, centripetal, coriolis, gravity
+
     """
 
     effective_inertia: np.ndarray
@@ -48,7 +49,7 @@ class TorqueTerms:
 
     @property
     def total(self) -> np.ndarray:
-        """Sum of the six terms, shape (N, 3), N m."""
+        """Sum the six terms, shape (N, 3), N m."""
         return sum(getattr(self, name) for name in TERM_NAMES)
 
 
@@ -57,22 +58,22 @@ TERM_NAMES = tuple(f.name for f in fields(TorqueTerms))
 
 
 def _coefficients(arm: ThreeLinkArm, q: np.ndarray) -> dict[str, np.ndarray]:
-    """
-    The D coefficients of SPEC 2 at joint angles ``q`` of shape (3, N).
+    r"""
+    Evaluate the D coefficients of SPEC 2 at joint angles ``q`` of shape (3, N).
 
     .. math::
 
-        D_{11} = m_2 l_2^2 c_2^2 + m_3 \\rho^2, \\quad
-        D_{22} = m_2 l_2^2 + m_3 (l_2^2 + l_3^2 + 2 l_2 l_3 c_3), \\quad
-        D_{33} = m_3 l_3^2, \\quad D_{23} = m_3 (l_3^2 + l_2 l_3 c_3)
+        D_{11} = m_2 l_2^2 c_2^2 + m_3 \rho^2, \quad
+        D_{22} = m_2 l_2^2 + m_3 (l_2^2 + l_3^2 + 2 l_2 l_3 c_3), \quad
+        D_{33} = m_3 l_3^2, \quad D_{23} = m_3 (l_3^2 + l_2 l_3 c_3)
 
-        D_{211} = m_2 l_2^2 s_2 c_2 + m_3 \\rho (l_2 s_2 + l_3 s_{23}), \\quad
-        D_{311} = m_3 l_3 \\rho s_{23}, \\quad
+        D_{211} = m_2 l_2^2 s_2 c_2 + m_3 \rho (l_2 s_2 + l_3 s_{23}), \quad
+        D_{311} = m_3 l_3 \rho s_{23}, \quad
         D_{322} = -D_{233} = m_3 l_2 l_3 s_3
 
-        D_{112} = -2 D_{211}, \\quad D_{113} = -2 D_{311}, \\quad
-        D_{223} = -2 m_3 l_2 l_3 s_3, \\quad
-        D_2 = g (m_2 l_2 c_2 + m_3 \\rho), \\quad D_3 = g m_3 l_3 c_{23}
+        D_{112} = -2 D_{211}, \quad D_{113} = -2 D_{311}, \quad
+        D_{223} = -2 m_3 l_2 l_3 s_3, \quad
+        D_2 = g (m_2 l_2 c_2 + m_3 \rho), \quad D_3 = g m_3 l_3 c_{23}
     """
     _, l2, l3 = arm.lengths
     _, m2, m3 = arm.masses
@@ -103,18 +104,20 @@ def _states(q, qd=None, qdd=None) -> list[np.ndarray]:
         if value is not None:
             arrays.append(np.ascontiguousarray(finite_array(value, name, (3,)).reshape(-1, 3).T))
     if len({a.shape for a in arrays}) > 1:
-        raise ValueError(f'q, qd and qdd must have the same shape, got {[a.T.shape for a in arrays]}')
+        shapes = [a.T.shape for a in arrays]
+        raise ValueError(f'q, qd and qdd must have the same shape, got {shapes}')
     return arrays
 
 
 def joint_torque_terms(arm: ThreeLinkArm, q: npt.ArrayLike, qd: npt.ArrayLike,
                        qdd: npt.ArrayLike) -> TorqueTerms:
     """
-    Every term of every joint torque, for a batch of states.
+    Compute every term of every joint torque, for a batch of states.
 
     Parameters
     ----------
     arm : ThreeLinkArm
+        The arm's model.
     q, qd, qdd : array_like, shape (N, 3)
         Joint angles (rad), velocities (rad/s) and accelerations (rad/s^2).
 
@@ -122,6 +125,7 @@ def joint_torque_terms(arm: ThreeLinkArm, q: npt.ArrayLike, qd: npt.ArrayLike,
     -------
     TorqueTerms
         Six arrays of shape (N, 3), N m; ``.total`` is their sum.
+
     """
     q, qd, qdd = _states(q, qd, qdd)
     terms = np.empty((len(TERM_NAMES), 3, q.shape[1]))
@@ -156,12 +160,13 @@ def _terms_block(arm, q, qd, qdd, out) -> None:
 
 def link_inertia_matrix(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
     """
-    The links' inertia matrix ``D_ij``, without the actuators.
+    Compute the links' inertia matrix ``D_ij``, without the actuators.
 
     Returns
     -------
     numpy.ndarray, shape (N, 3, 3)
         kg m^2; add ``diag(arm.actuator_inertias)`` for the full mass matrix.
+
     """
     (q,) = _states(q)
     D = _coefficients(arm, q)
@@ -172,13 +177,13 @@ def link_inertia_matrix(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
 
 
 def mass_matrix(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
-    """Full mass matrix ``D + diag(Ia)``, shape (N, 3, 3), kg m^2."""
+    """Compute the full mass matrix ``D + diag(Ia)``, shape (N, 3, 3), kg m^2."""
     return link_inertia_matrix(arm, q) + np.diag(arm.actuator_inertias)
 
 
 def velocity_coefficients(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
     """
-    Centripetal and Coriolis coefficients ``D_ijk`` for ``j <= k``.
+    Compute the centripetal and Coriolis coefficients ``D_ijk`` for ``j <= k``.
 
     The velocity torque is ``sum_{j <= k} C[:, i, j, k] qd_j qd_k``; entries
     with ``j > k`` are zero.
@@ -187,6 +192,7 @@ def velocity_coefficients(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
     -------
     numpy.ndarray, shape (N, 3, 3, 3)
         N m s^2 / rad^2.
+
     """
     (q,) = _states(q)
     D = _coefficients(arm, q)
@@ -198,7 +204,7 @@ def velocity_coefficients(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
 
 
 def gravity_torque(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
-    """Gravity torque ``D_i``, shape (N, 3), N m."""
+    """Compute the gravity torque ``D_i``, shape (N, 3), N m."""
     (q,) = _states(q)
     D = _coefficients(arm, q)
     return np.stack([np.zeros_like(D['D2']), D['D2'], D['D3']], axis=-1)

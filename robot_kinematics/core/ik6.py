@@ -82,6 +82,7 @@ class IKSolutions:
     orientation_error : numpy.ndarray, shape (..., 4)
         Angle of the rotation between the forward kinematics of ``q`` and the
         requested orientation, rad.
+
     """
 
     q: np.ndarray
@@ -91,18 +92,19 @@ class IKSolutions:
 
     @property
     def valid(self) -> np.ndarray:
-        """True where a solution is regular, within the limits and in reach."""
+        """Flag the solutions that are regular, within the limits and in reach."""
         return self.status == IKStatus.OK
 
 
 def solve_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = True,
              wrist_flip: bool = False, tolerance: float = 1e-9) -> IKSolutions:
     """
-    All four closed-form solutions for one pose or a batch of poses.
+    Solve for all four closed-form solutions of one pose or a batch of poses.
 
     Parameters
     ----------
     arm : SixLinkArm
+        The arm's model.
     T_base_tool : array_like, shape (4, 4) or (..., 4, 4)
         Requested tool poses; the rotation must be orthonormal and right-handed.
     wrap : bool
@@ -126,6 +128,7 @@ def solve_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = True,
     ------
     SampleError
         For a pose that is not a rigid transform, naming the first one.
+
     """
     pose = finite_array(T_base_tool, 'T_base_tool', (4, 4))
     options = (wrap, wrist_flip, tolerance)
@@ -149,7 +152,7 @@ def _raise_if_not_rigid(not_rigid) -> None:
 
 
 def _solve_one(arm: SixLinkArm, pose: np.ndarray, wrap, wrist_flip, tolerance) -> IKSolutions:
-    """One pose on Python floats: no per-call array overhead."""
+    """Solve one pose on Python floats: no per-call array overhead."""
     entries = pose.ravel().tolist()
     columns = [entries[i::4][:3] for i in range(4)] + [entries[12:]]
     _raise_if_not_rigid(_not_rigid(*columns))
@@ -165,7 +168,7 @@ def _solve_one(arm: SixLinkArm, pose: np.ndarray, wrap, wrist_flip, tolerance) -
 
 
 def _solve_block(arm: SixLinkArm, pose: np.ndarray, wrap, wrist_flip, tolerance):
-    """A block of poses on arrays; the four solutions stacked as (4, M) columns."""
+    """Solve a block of poses on arrays; the four solutions stacked as (4, M) columns."""
     entries = np.ascontiguousarray(pose.reshape(-1, 16).T)
     columns = [entries[i:12:4] for i in range(4)] + [entries[12:]]
     not_rigid = _not_rigid(*columns)
@@ -184,7 +187,7 @@ def _solve_block(arm: SixLinkArm, pose: np.ndarray, wrap, wrist_flip, tolerance)
 
 def _not_rigid(n, o, a, p, bottom):
     """
-    True where a pose is not a rigid transform within :data:`RIGIDITY_TOLERANCE`.
+    Flag the poses that are not rigid transforms within :data:`RIGIDITY_TOLERANCE`.
 
     ``n`` and ``o`` must be unit and orthogonal and ``a = n x o``, which also
     makes the rotation right-handed; the last row must be ``[0 0 0 1]``.
@@ -201,7 +204,7 @@ def _not_rigid(n, o, a, p, bottom):
 
 def _four_solutions(arm: SixLinkArm, n, a, p, wrist_flip: bool, tolerance: float, xp):
     """
-    The paper's procedure on columns of ``n``, ``a``, ``p``.
+    Follow the paper's procedure on columns of ``n``, ``a``, ``p``.
 
     Returns the four solutions in :data:`CONFIGURATIONS` order, each a list of
     six angle columns, and the flags ``(shoulder, wrist, elbow, out_of_reach)``.
@@ -248,12 +251,12 @@ def _four_solutions(arm: SixLinkArm, n, a, p, wrist_flip: bool, tolerance: float
 
 
 def _mirrored(q):
-    """The back-facing twin of a front solution (the arm's symmetry about the base axis)."""
+    """Mirror a front solution to its back-facing twin (symmetry about the base axis)."""
     return [q[0] + np.pi, np.pi - q[1], -q[2], -q[3], np.pi - q[4], q[5] + np.pi]
 
 
 def _status(arm: SixLinkArm, q, shoulder, wrist, elbow, out_of_reach, xp):
-    """The :class:`IKStatus` code of a solution (columns), the highest that applies."""
+    """Return the :class:`IKStatus` code of a solution (columns), the highest that applies."""
     beyond_limits = False
     for k, low, high in arm.limited_joints:
         beyond_limits = beyond_limits | (q[k] < low) | (q[k] > high)
@@ -266,7 +269,7 @@ def _status(arm: SixLinkArm, q, shoulder, wrist, elbow, out_of_reach, xp):
 
 def _residuals(arm: SixLinkArm, q, goal, xp):
     """
-    Position (m) and rotation angle (rad) errors of the forward kinematics of ``q``.
+    Measure position (m) and rotation angle (rad) errors of the FK of ``q``.
 
     ``goal`` holds the requested ``n, o, a, p`` columns. The angle uses
     ``||R_fk - R||_F = 2 sqrt(2) sin(angle / 2)``, accurate near zero.
@@ -283,7 +286,7 @@ def _residuals(arm: SixLinkArm, q, goal, xp):
 
 def rank_by_seed(solutions: IKSolutions, seed: npt.ArrayLike) -> np.ndarray:
     """
-    Solution indices ordered by closeness to a seed configuration.
+    Order solution indices by closeness to a seed configuration.
 
     Valid solutions come first, each group ordered by the Euclidean norm of
     the wrapped joint-angle difference ``wrap(q - seed)``.
@@ -291,12 +294,14 @@ def rank_by_seed(solutions: IKSolutions, seed: npt.ArrayLike) -> np.ndarray:
     Parameters
     ----------
     solutions : IKSolutions
+        What :func:`solve_ik` returned.
     seed : array_like, shape (6,) or broadcastable to ``solutions.q[..., 0, :]``
         Joint angles, rad.
 
     Returns
     -------
     numpy.ndarray of int, shape (..., 4)
+
     """
     seed = finite_array(seed, 'seed', (6,))
     distance = np.linalg.norm(wrap_to_pi(solutions.q - seed[..., None, :]), axis=-1)

@@ -40,6 +40,7 @@ class SixLinkArm:
         Tool length, from the wrist point to the tool point along ``a``, m.
     lower, upper : tuple of float
         Joint limits, rad; infinite by default.
+
     """
 
     l1: float = 0.35
@@ -52,12 +53,11 @@ class SixLinkArm:
     upper: tuple[float, ...] = (math.inf,) * 6
 
     def __post_init__(self):
-        for name in ('l1', 'l4', 'le'):
-            if not (math.isfinite(getattr(self, name)) and getattr(self, name) >= 0.0):
-                raise ValueError(f'{name} must be a finite length >= 0 m, got {getattr(self, name)}')
-        for name in ('l2', 'l3'):
-            if not (math.isfinite(getattr(self, name)) and getattr(self, name) > 0.0):
-                raise ValueError(f'{name} must be a finite length > 0 m, got {getattr(self, name)}')
+        for name in ('l1', 'l2', 'l3', 'l4', 'le'):
+            length, positive = getattr(self, name), name in ('l2', 'l3')
+            if not math.isfinite(length) or length < 0.0 or (positive and length == 0.0):
+                bound = '> 0' if positive else '>= 0'
+                raise ValueError(f'{name} must be a finite length {bound} m, got {length}')
         _check_limits(self.lower, self.upper, len(self.joint_names), 6)
         object.__setattr__(self, 'joint_names', tuple(self.joint_names))
         object.__setattr__(self, 'lower', tuple(float(v) for v in self.lower))
@@ -71,7 +71,7 @@ class SixLinkArm:
 
     @cached_property
     def chain(self) -> DHChain:
-        """The DH table of SPEC section 1."""
+        """Build the DH table of SPEC section 1."""
         return DHChain(
             d=(self.l1, 0.0, 0.0, 0.0, 0.0, self.le),
             a=(0.0, self.l2, self.l3, self.l4, 0.0, 0.0),
@@ -98,6 +98,7 @@ class ThreeLinkArm:
         ``(Ia1, Ia2, Ia3)``, kg m^2, reflected to the joint side.
     gravity : float
         Magnitude of gravity along -z, m/s^2.
+
     """
 
     lengths: tuple[float, float, float] = (0.0, 0.4, 0.336)

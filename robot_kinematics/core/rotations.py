@@ -19,18 +19,19 @@ UNIT_TOLERANCE = 1e-4
 
 
 def pose_matrices(position: npt.ArrayLike, quaternion_xyzw: npt.ArrayLike) -> np.ndarray:
-    """
-    Homogeneous transforms from positions and unit quaternions.
+    r"""
+    Build homogeneous transforms from positions and unit quaternions.
 
     .. math::
 
-        R = I + 2 w [v]_\\times + 2 [v]_\\times^2, \\quad v = (x, y, z)
+        R = I + 2 w [v]_\times + 2 [v]_\times^2, \quad v = (x, y, z)
 
     Parameters
     ----------
     position : array_like, shape (..., 3)
         m.
     quaternion_xyzw : array_like, shape (..., 4)
+        Unit quaternions ``(x, y, z, w)``.
 
     Returns
     -------
@@ -40,6 +41,7 @@ def pose_matrices(position: npt.ArrayLike, quaternion_xyzw: npt.ArrayLike) -> np
     ------
     SampleError
         For a quaternion whose norm is not 1 within :data:`UNIT_TOLERANCE`.
+
     """
     position = finite_array(position, 'position', (3,))
     quaternion = finite_array(quaternion_xyzw, 'quaternion', (4,))
@@ -50,9 +52,11 @@ def pose_matrices(position: npt.ArrayLike, quaternion_xyzw: npt.ArrayLike) -> np
                           f'not 1 (a rotation needs a unit quaternion)')
     x, y, z, w = np.moveaxis(quaternion / norm[..., None], -1, 0)
     pose = np.zeros(np.broadcast_shapes(position.shape[:-1], quaternion.shape[:-1]) + (4, 4))
-    pose[..., 0, :3] = np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1)
-    pose[..., 1, :3] = np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1)
-    pose[..., 2, :3] = np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1)
+    rows = ((1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)),
+            (2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)),
+            (2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)))
+    for i, row in enumerate(rows):
+        pose[..., i, :3] = np.stack(row, axis=-1)
     pose[..., :3, 3] = position
     pose[..., 3, 3] = 1.0
     return pose
@@ -60,7 +64,7 @@ def pose_matrices(position: npt.ArrayLike, quaternion_xyzw: npt.ArrayLike) -> np
 
 def quaternions_from_matrices(rotation: npt.ArrayLike) -> np.ndarray:
     """
-    Unit quaternions ``(x, y, z, w)`` with ``w >= 0`` of rotation matrices.
+    Convert rotation matrices to unit quaternions ``(x, y, z, w)`` with ``w >= 0``.
 
     Uses the largest of the four diagonal combinations for accuracy
     (Shepperd's method).
@@ -68,10 +72,12 @@ def quaternions_from_matrices(rotation: npt.ArrayLike) -> np.ndarray:
     Parameters
     ----------
     rotation : array_like, shape (..., 3, 3)
+        Rotation matrices.
 
     Returns
     -------
     numpy.ndarray, shape (..., 4)
+
     """
     R = finite_array(rotation, 'rotation', (3, 3))
     trace = R[..., 0, 0] + R[..., 1, 1] + R[..., 2, 2]

@@ -30,7 +30,7 @@ TRAPEZOID_RAMP = 0.25
 """Fraction of the duration spent accelerating (and again decelerating)."""
 
 
-def profile_shape(profile: str, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+def profile_shape(profile: str, tau: np.ndarray):
     """
     Normalised path position ``sigma(tau)`` and its first two derivatives.
 
@@ -70,6 +70,7 @@ class LineTrajectory:
         Tool position (m), velocity (m/s), acceleration (m/s^2), base frame.
     q, qd, qdd : numpy.ndarray, shape (N, 3)
         Joint angles (rad), velocities (rad/s), accelerations (rad/s^2).
+
     """
 
     time: np.ndarray
@@ -106,6 +107,8 @@ def straight_line(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
 
     Parameters
     ----------
+    arm : ThreeLinkArm
+        The arm's model.
     start, end : array_like, shape (3,)
         Tool positions, m, base frame.
     peak_speed : float
@@ -114,13 +117,16 @@ def straight_line(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
         Sample period, s; the last sample is at the end time even when the
         duration is not a multiple of the period.
     profile : {'quintic', 'trapezoid'}
+        Speed profile, one of :data:`PROFILES`.
     elbow : {'up', 'down'}
+        Elbow branch, ``'up'`` (theta3 <= 0) or ``'down'``.
 
     Raises
     ------
     ValueError
         For a bad parameter, a path leaving the workspace or crossing a
         singularity, naming the first bad sample.
+
     """
     duration = move_duration(start, end, peak_speed, profile)
     start, end = np.asarray(start, dtype=np.float64), np.asarray(end, dtype=np.float64)

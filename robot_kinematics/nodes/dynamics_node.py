@@ -17,16 +17,15 @@ import numpy as np
 import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
-from sensor_msgs.msg import JointState
-from std_msgs.msg import Header
-from trajectory_msgs.msg import JointTrajectory
-
 from robot_kinematics import conversions
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.nodes import parameters
 from robot_kinematics.nodes.qos import LATCHED, STREAM
 from robot_kinematics_msgs.msg import JointTorques
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Header
+from trajectory_msgs.msg import JointTrajectory
 
 PAPER = ThreeLinkArm()
 PARAMETERS = {
@@ -43,7 +42,7 @@ PLAYBACK_TICK = 0.002
 
 
 def build_model(values: dict) -> dict:
-    """The arm and playback rate of a full parameter set; ValueError when they do not fit."""
+    """Build the arm and playback rate of a full parameter set; ValueError when they do not fit."""
     arm = ThreeLinkArm(lengths=parameters.floats(values['lengths'], 'lengths', 3),
                        masses=parameters.floats(values['masses'], 'masses', 3),
                        actuator_inertias=parameters.floats(values['actuator_inertias'],

@@ -37,7 +37,7 @@ PARAMETERS = {
 
 
 def build_solver(values: dict) -> dict:
-    """The arm and options of a full parameter set; ValueError when they do not fit."""
+    """Build the arm and options of a full parameter set; ValueError when they do not fit."""
     limits = {}
     if values['joint_limits_enabled']:
         limits = {'lower': parameters.floats(values['lower_limits'], 'lower_limits', 6),

@@ -9,18 +9,17 @@ whenever a parameter changes, and rejects a change that gives no valid move
 (keeping the last one). Units: m, m/s, s, rad.
 """
 
+from nav_msgs.msg import Path
 import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
-from nav_msgs.msg import Path
-from std_msgs.msg import Header
-from trajectory_msgs.msg import JointTrajectory
-
 from robot_kinematics import conversions, paper
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.trajectory import straight_line
 from robot_kinematics.nodes import parameters
 from robot_kinematics.nodes.qos import LATCHED
+from std_msgs.msg import Header
+from trajectory_msgs.msg import JointTrajectory
 
 PARAMETERS = {
     'base_frame': ('base_link', 'frame of the tool path'),
@@ -36,7 +35,7 @@ PARAMETERS = {
 
 
 def build_move(values: dict) -> dict:
-    """The sampled move of a full parameter set; ValueError when there is none."""
+    """Build the sampled move of a full parameter set; ValueError when there is none."""
     if len(values['joint_names']) != 3:
         raise ValueError(f'joint_names must hold 3 names, got {values["joint_names"]}')
     arm = ThreeLinkArm(lengths=parameters.floats(values['lengths'], 'lengths', 3))

@@ -1,0 +1,70 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""The README's colcon build of both packages, in a scratch workspace."""
+
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+VENV = pathlib.Path(sys.prefix)
+
+
+@pytest.fixture(scope='module')
+def workspace(tmp_path_factory):
+    if shutil.which('colcon', path=str(VENV / 'bin')) is None:
+        pytest.skip('colcon is not installed in this environment')
+    workspace = tmp_path_factory.mktemp('ws')
+    (workspace / 'src').mkdir()
+    source = workspace / 'src' / 'robot_kinematics'
+    shutil.copytree(ROOT, source, ignore=shutil.ignore_patterns(
+        '.venv', '.git', 'build', 'install', 'log', '__pycache__', '*.egg-info', '.pytest_cache'))
+    env = dict(os.environ, PATH=f'{VENV / "bin"}:{os.environ["PATH"]}',
+               AMENT_PREFIX_PATH=str(VENV), CMAKE_PREFIX_PATH=str(VENV))
+    done = subprocess.run(
+        ['colcon', 'build', '--paths', 'src/robot_kinematics',
+         'src/robot_kinematics/robot_kinematics_msgs',
+         '--cmake-args', f'-DPython3_EXECUTABLE={VENV / "bin" / "python"}', '-DBUILD_TESTING=OFF'],
+        cwd=workspace, env=env, capture_output=True, text=True, timeout=900)
+    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    return workspace / 'install'
+
+
+def test_both_packages_install_their_executables_and_data(workspace):
+    lib = workspace / 'robot_kinematics' / 'lib' / 'robot_kinematics'
+    for executable in ('ik_service_node', 'trajectory_node', 'dynamics_node', 'robot-kinematics'):
+        assert (lib / executable).is_file(), executable
+    share = workspace / 'robot_kinematics' / 'share' / 'robot_kinematics'
+    for data in ('package.xml', 'config/robot_kinematics.yaml', 'launch/robot_kinematics.launch.py',
+                 'msg_examples/solve_ik_table1.yaml'):
+        assert (share / data).is_file(), data
+    index = workspace / 'robot_kinematics' / 'share' / 'ament_index' / 'resource_index'
+    assert (index / 'packages' / 'robot_kinematics').is_file()
+    assert (workspace / 'robot_kinematics_msgs' / 'share' / 'robot_kinematics_msgs' / 'srv'
+            / 'SolveIK.srv').is_file()
+
+
+def test_installed_packages_import_and_run_from_the_install_space(workspace, tmp_path):
+    site = [next((workspace / name).glob('lib/python3*/site-packages'))
+            for name in ('robot_kinematics', 'robot_kinematics_msgs')]
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(map(str, site)),
+               LD_LIBRARY_PATH=str(workspace / 'robot_kinematics_msgs' / 'lib'),
+               AMENT_PREFIX_PATH=os.pathsep.join([str(workspace / 'robot_kinematics'),
+                                                  str(workspace / 'robot_kinematics_msgs'),
+                                                  str(VENV)]))
+    code = ('import robot_kinematics, robot_kinematics_msgs.srv as s; '
+            'print(robot_kinematics.__file__); print(s.__file__)')
+    done = subprocess.run([sys.executable, '-c', code], cwd=tmp_path, env=env,
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert all(line.startswith(str(workspace)) for line in done.stdout.splitlines())
+    cli = workspace / 'robot_kinematics' / 'lib' / 'robot_kinematics' / 'robot-kinematics'
+    done = subprocess.run([sys.executable, str(cli), 'fk', '--joints', '0', '0', '0', '0', '0',
+                           '0', '--json'], cwd=tmp_path, env=env, capture_output=True, text=True,
+                          timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert '"position_m"' in done.stdout
