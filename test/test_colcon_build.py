@@ -39,8 +39,8 @@ def test_both_packages_install_their_executables_and_data(workspace):
     for executable in ('ik_service_node', 'trajectory_node', 'dynamics_node', 'robot-kinematics'):
         assert (lib / executable).is_file(), executable
     share = workspace / 'robot_kinematics' / 'share' / 'robot_kinematics'
-    for data in ('package.xml', 'config/robot_kinematics.yaml', 'launch/robot_kinematics.launch.py',
-                 'msg_examples/solve_ik_table1.yaml'):
+    for data in ('package.xml', 'config/robot_kinematics.yaml',
+                 'launch/robot_kinematics.launch.py', 'msg_examples/solve_ik_table1.yaml'):
         assert (share / data).is_file(), data
     index = workspace / 'robot_kinematics' / 'share' / 'ament_index' / 'resource_index'
     assert (index / 'packages' / 'robot_kinematics').is_file()
