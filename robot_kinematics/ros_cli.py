@@ -12,10 +12,10 @@ import json
 
 import numpy as np
 import rclpy
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 
 from robot_kinematics import report, ros_client
 from robot_kinematics.core.dynamics import TERM_NAMES
+from robot_kinematics.nodes import runner
 from robot_kinematics.nodes.dynamics_node import DynamicsNode
 from robot_kinematics.nodes.ik_service_node import IKServiceNode
 from robot_kinematics.nodes.trajectory_node import TrajectoryNode
@@ -88,20 +88,8 @@ def echo_torques(joint: int, count: int, timeout: float, as_json: bool):
 
 def up(ros_arguments) -> int:
     """Run the three nodes in one process until Ctrl-C or SIGTERM."""
-    rclpy.init(args=['robot-kinematics', '--ros-args', *ros_arguments])
-    nodes = [IKServiceNode(), TrajectoryNode(), DynamicsNode()]
-    executor = SingleThreadedExecutor()
-    for node in nodes:
-        executor.add_node(node)
-    try:
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        for node in nodes:
-            node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return runner.run(IKServiceNode, TrajectoryNode, DynamicsNode,
+                      args=['robot-kinematics', '--ros-args', *ros_arguments])
 
 
 def peaks(messages, joint: int) -> dict:

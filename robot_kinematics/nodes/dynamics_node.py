@@ -14,13 +14,11 @@ rad, rad/s, rad/s^2, N m.
 import time
 
 import numpy as np
-import rclpy
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from robot_kinematics import conversions
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.models import ThreeLinkArm
-from robot_kinematics.nodes import parameters
+from robot_kinematics.nodes import parameters, runner
 from robot_kinematics.nodes.qos import LATCHED, STREAM
 from robot_kinematics_msgs.msg import JointTorques
 from sensor_msgs.msg import JointState
@@ -117,15 +115,7 @@ class DynamicsNode(Node):
 
 def main(args=None):
     """Run ``dynamics_node`` until shutdown."""
-    rclpy.init(args=args)
-    node = DynamicsNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    return runner.run(DynamicsNode, args=args)
 
 
 if __name__ == '__main__':

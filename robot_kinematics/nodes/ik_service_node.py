@@ -10,14 +10,11 @@ input. Units: m, rad.
 
 import math
 
-import rclpy
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
-
 from robot_kinematics import conversions
 from robot_kinematics.core.ik6 import rank_by_seed, solve_ik
 from robot_kinematics.core.models import SixLinkArm
-from robot_kinematics.nodes import parameters
+from robot_kinematics.nodes import parameters, runner
 from robot_kinematics_msgs.srv import SolveIK
 
 PARAMETERS = {
@@ -103,15 +100,7 @@ class IKServiceNode(Node):
 
 def main(args=None):
     """Run ``ik_service_node`` until shutdown."""
-    rclpy.init(args=args)
-    node = IKServiceNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    return runner.run(IKServiceNode, args=args)
 
 
 if __name__ == '__main__':

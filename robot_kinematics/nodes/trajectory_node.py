@@ -10,13 +10,11 @@ whenever a parameter changes, and rejects a change that gives no valid move
 """
 
 from nav_msgs.msg import Path
-import rclpy
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from robot_kinematics import conversions, paper
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.trajectory import straight_line
-from robot_kinematics.nodes import parameters
+from robot_kinematics.nodes import parameters, runner
 from robot_kinematics.nodes.qos import LATCHED
 from std_msgs.msg import Header
 from trajectory_msgs.msg import JointTrajectory
@@ -72,15 +70,7 @@ class TrajectoryNode(Node):
 
 def main(args=None):
     """Run ``trajectory_node`` until shutdown."""
-    rclpy.init(args=args)
-    node = TrajectoryNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    return runner.run(TrajectoryNode, args=args)
 
 
 if __name__ == '__main__':
