@@ -85,8 +85,15 @@ def set_parameters(node, target: str, values: dict, timeout: float = 10.0) -> li
     return list(future.result().results)
 
 
-def _nanoseconds(stamp) -> int:
+def nanoseconds(stamp) -> int:
+    """Convert a ``builtin_interfaces`` Time or Duration to integer nanoseconds."""
     return stamp.sec * 1_000_000_000 + stamp.nanosec
+
+
+def point_stamps(trajectory) -> set[int]:
+    """List the stamps (ns) the dynamics node gives the torques of a trajectory's points."""
+    start = nanoseconds(trajectory.header.stamp)
+    return {start + nanoseconds(point.time_from_start) for point in trajectory.points}
 
 
 class TorqueCollector:
@@ -124,13 +131,12 @@ class TorqueCollector:
         Messages are matched by stamp: the trajectory's start plus each point's
         ``time_from_start``.
         """
-        start = _nanoseconds(trajectory.header.stamp)
-        wanted = {start + _nanoseconds(p.time_from_start) for p in trajectory.points}
+        wanted = point_stamps(trajectory)
 
         def matching():
             found = {}
             for message in self.messages:
-                stamp = _nanoseconds(message.header.stamp)
+                stamp = nanoseconds(message.header.stamp)
                 if stamp in wanted:
                     found[stamp] = message
             return found

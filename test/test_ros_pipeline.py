@@ -2,6 +2,8 @@
 # SPDX-License-Identifier: Apache-2.0
 """trajectory_node -> dynamics_node over real Fast DDS, in separate processes."""
 
+import time
+
 import numpy as np
 import pytest
 
@@ -116,12 +118,11 @@ def test_term_topics_carry_the_terms_in_effort(client_node, trajectories):
     assert results[0].successful
     ros_client.wait_until(client_node, lambda: len(trajectories) > count, 20.0,
                           'the 0.5 m/s trajectory')
-    start = trajectories[-1].header.stamp
+    wanted = ros_client.point_stamps(trajectories[-1])
     move = expected_move(0.5)
 
     def this_move():
-        return [m for m in gravity if (m.header.stamp.sec, m.header.stamp.nanosec)
-                >= (start.sec, start.nanosec)]
+        return [m for m in gravity if ros_client.nanoseconds(m.header.stamp) in wanted]
     ros_client.wait_until(client_node, lambda: len(this_move()) >= len(move.time), 20.0,
                           'gravity messages of the new move')
     expected = joint_torque_terms(ARM, move.q, move.qd, move.qdd).gravity
@@ -202,3 +203,56 @@ def test_missing_rates_are_derived_from_the_positions(client_node, pipeline, tor
     total = np.array([m.total for m in received])
     assert np.abs(total - expected.total)[2:-2].max() < 0.05 * np.abs(expected.total).max()
     assert 'derived them from the positions' in pipeline['dynamics'].log_path.read_text()
+
+
+def test_tool_path_follows_the_straight_line(client_node, pipeline):
+    from nav_msgs.msg import Path
+    paths = []
+    client_node.create_subscription(Path, 'tool_path', paths.append, LATCHED)
+    ros_client.wait_until(client_node, lambda: paths, 20.0, 'the latched tool path')
+    positions = np.array([[p.pose.position.x, p.pose.position.y, p.pose.position.z]
+                          for p in paths[-1].poses])
+    speed = 0.5 if len(positions) == len(expected_move(0.5).time) else 1.0
+    np.testing.assert_allclose(positions, expected_move(speed).position, atol=1e-15)
+    assert paths[-1].header.frame_id == 'base_link'
+
+
+@pytest.mark.parametrize('change, words', [
+    ({'masses': [20.0, -6.6, 7.5]}, 'masses'),
+    ({'lengths': [0.0, 0.4]}, 'lengths must hold 3'),
+    ({'playback_rate': -1.0}, 'playback_rate'),
+    ({'joint_names': ['a', 'b']}, 'joint_names'),
+])
+def test_dynamics_node_rejects_bad_parameters(client_node, pipeline, change, words):
+    results = ros_client.set_parameters(client_node, 'dynamics_node', change)
+    assert not results[0].successful and words in results[0].reason
+    assert pipeline['dynamics'].poll() is None
+
+
+def test_paced_playback_spreads_the_points_over_the_scaled_duration(
+        client_node, pipeline, trajectories, torques):
+    rate = 4.0
+    assert ros_client.set_parameters(client_node, 'dynamics_node',
+                                     {'playback_rate': rate})[0].successful
+    try:
+        count = len(trajectories)
+        assert ros_client.set_parameters(client_node, 'trajectory_node',
+                                         {'peak_speed': 0.5})[0].successful
+        ros_client.wait_until(client_node, lambda: len(trajectories) > count, 20.0,
+                              'the republished trajectory')
+        wanted = ros_client.point_stamps(trajectories[-1])
+        arrivals = {}
+
+        def new_messages():
+            for message in torques.messages:
+                stamp = ros_client.nanoseconds(message.header.stamp)
+                if stamp in wanted and stamp not in arrivals:
+                    arrivals[stamp] = time.monotonic()
+            return len(arrivals)
+        ros_client.wait_until(client_node, lambda: new_messages() == len(wanted), 20.0,
+                              'the paced torques')
+        spread = max(arrivals.values()) - min(arrivals.values())
+        duration = expected_move(0.5).time[-1] / rate
+        assert 0.8 * duration < spread < duration + 1.0
+    finally:
+        ros_client.set_parameters(client_node, 'dynamics_node', {'playback_rate': 0.0})
