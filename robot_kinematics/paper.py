@@ -66,7 +66,23 @@ def joint_torque_peaks(arm: ThreeLinkArm = ThreeLinkArm(), speeds=PEAK_SPEEDS, j
         period = move_duration(LINE_START, LINE_END, speed, profile) / SAMPLES_PER_MOVE
         move = straight_line(arm, LINE_START, LINE_END, speed, period, profile, elbow)
         terms = joint_torque_terms(arm, move.q, move.qd, move.qdd)
-        peaks = {name: float(np.abs(getattr(terms, name)[:, joint]).max()) for name in TERM_NAMES}
-        peaks['total'] = float(np.abs(terms.total[:, joint]).max())
-        summary.append({'peak_speed': speed, 'duration': float(move.time[-1]), 'peaks': peaks})
+        columns = {name: getattr(terms, name) for name in TERM_NAMES}
+        summary.append({'peak_speed': speed, 'duration': float(move.time[-1]),
+                        'peaks': term_peaks(columns | {'total': terms.total}, joint)})
     return summary
+
+
+def term_peaks(columns: dict, joint: int) -> dict:
+    """
+    Reduce each torque term to ``max_t |tau(t)|`` of one joint.
+
+    Parameters
+    ----------
+    columns : dict
+        Term name to an array_like of shape (N, 3), N m.
+    joint : int
+        Zero-based joint index.
+
+    """
+    return {name: float(np.abs(np.asarray(values)[:, joint]).max())
+            for name, values in columns.items()}

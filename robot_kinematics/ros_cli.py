@@ -10,10 +10,9 @@ environment's ROS_DOMAIN_ID like any ROS 2 tool.
 
 import json
 
-import numpy as np
 import rclpy
 
-from robot_kinematics import report, ros_client
+from robot_kinematics import paper, report, ros_client
 from robot_kinematics.core.dynamics import TERM_NAMES
 from robot_kinematics.nodes import runner
 from robot_kinematics.nodes.dynamics_node import DynamicsNode
@@ -93,6 +92,6 @@ def up(ros_arguments) -> int:
 
 
 def peaks(messages, joint: int) -> dict:
-    """Find ``max |tau|`` of each term (and the total) of one joint (0-based) over messages."""
-    return {name: float(np.abs([getattr(m, name)[joint] for m in messages]).max())
-            for name in report.PEAK_TERMS}
+    """Reduce JointTorques messages to ``max |tau|`` per term and total of one joint (0-based)."""
+    return paper.term_peaks({name: [getattr(m, name) for m in messages]
+                             for name in report.PEAK_TERMS}, joint)
