@@ -102,3 +102,5 @@ def test_bad_model_parameters_are_rejected():
         ThreeLinkArm(masses=(1.0, -2.0, 3.0))
     with pytest.raises(ValueError, match='l2 and l3'):
         ThreeLinkArm(lengths=(0.0, 0.0, 0.3))
+    with pytest.raises(ValueError, match='3 distinct names'):
+        ThreeLinkArm(joint_names=('a', 'a', 'b'))

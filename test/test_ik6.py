@@ -126,6 +126,18 @@ def test_out_of_reach_gets_the_nearest_stretch_and_its_error(arm6):
     np.testing.assert_allclose(solutions.position_error[:2], gap, rtol=1e-12)
 
 
+@pytest.mark.parametrize('kwargs, message', [
+    ({'l2': 0.0}, 'l2 must be a finite length > 0'),
+    ({'le': -0.1}, 'le must be a finite length >= 0'),
+    ({'l1': np.nan}, 'l1 must be a finite length'),
+    ({'joint_names': ('a',) * 6}, '6 distinct names'),
+    ({'lower': (1.0,) * 6, 'upper': (0.0,) * 6}, 'lower <= upper'),
+])
+def test_bad_arm_parameters_are_rejected(kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        SixLinkArm(**kwargs)
+
+
 def test_joint_limits_mark_solutions_outside_them(rng):
     limited = SixLinkArm(lower=(-np.pi / 2,) + (-np.pi,) * 5, upper=(np.pi / 2,) + (np.pi,) * 5)
     q = np.radians([10.0, 45.0, -60.0, -30.0, 45.0, 30.0])

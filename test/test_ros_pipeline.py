@@ -221,7 +221,9 @@ def test_tool_path_follows_the_straight_line(client_node, pipeline):
     ({'masses': [20.0, -6.6, 7.5]}, 'masses'),
     ({'lengths': [0.0, 0.4]}, 'lengths must hold 3'),
     ({'playback_rate': -1.0}, 'playback_rate'),
+    ({'playback_rate': float('inf')}, 'playback_rate'),
     ({'joint_names': ['a', 'b']}, 'joint_names'),
+    ({'joint_names': ['a', 'a', 'b']}, 'distinct'),
 ])
 def test_dynamics_node_rejects_bad_parameters(client_node, pipeline, change, words):
     results = ros_client.set_parameters(client_node, 'dynamics_node', change)

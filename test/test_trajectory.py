@@ -82,6 +82,7 @@ def test_bad_moves_are_rejected_with_a_reason(arm3, kwargs, message):
 
 def test_duration_follows_the_profile_peak():
     length = np.linalg.norm(np.subtract(paper.LINE_END, paper.LINE_START))
+    assert length == pytest.approx(0.7071, abs=5e-5)  # the paper's 0.7071 m
     assert move_duration(paper.LINE_START, paper.LINE_END, 0.5) == pytest.approx(
         15 / 8 * length / 0.5)
     assert move_duration(paper.LINE_START, paper.LINE_END, 0.5, 'trapezoid') == pytest.approx(

@@ -58,7 +58,8 @@ class SixLinkArm:
             if not math.isfinite(length) or length < 0.0 or (positive and length == 0.0):
                 bound = '> 0' if positive else '>= 0'
                 raise ValueError(f'{name} must be a finite length {bound} m, got {length}')
-        _check_limits(self.lower, self.upper, len(self.joint_names), 6)
+        _check_names(self.joint_names, 6)
+        _check_limits(self.lower, self.upper, 6)
         object.__setattr__(self, 'joint_names', tuple(self.joint_names))
         object.__setattr__(self, 'lower', tuple(float(v) for v in self.lower))
         object.__setattr__(self, 'upper', tuple(float(v) for v in self.upper))
@@ -117,13 +118,16 @@ class ThreeLinkArm:
             raise ValueError(f'l2 and l3 must be > 0 m, got {self.lengths[1:]}')
         if not (math.isfinite(self.gravity) and self.gravity >= 0.0):
             raise ValueError(f'gravity must be a finite number >= 0 m/s^2, got {self.gravity}')
-        if len(self.joint_names) != 3:
-            raise ValueError(f'joint_names must hold 3 names, got {self.joint_names}')
+        _check_names(self.joint_names, 3)
+        object.__setattr__(self, 'joint_names', tuple(self.joint_names))
 
 
-def _check_limits(lower, upper, n_names: int, n_joints: int) -> None:
-    if n_names != n_joints:
-        raise ValueError(f'joint_names must hold {n_joints} names, got {n_names}')
+def _check_names(names, n_joints: int) -> None:
+    if len(names) != n_joints or len(set(names)) != n_joints or not all(names):
+        raise ValueError(f'joint_names must hold {n_joints} distinct names, got {list(names)}')
+
+
+def _check_limits(lower, upper, n_joints: int) -> None:
     lower, upper = np.asarray(lower, dtype=np.float64), np.asarray(upper, dtype=np.float64)
     if lower.shape != (n_joints,) or upper.shape != (n_joints,):
         raise ValueError(f'joint limits must hold {n_joints} values each')

@@ -11,6 +11,7 @@ the torques in ``effort``, stamped at the trajectory's start plus the point's
 rad, rad/s, rad/s^2, N m.
 """
 
+import math
 import time
 
 import numpy as np
@@ -46,8 +47,9 @@ def build_model(values: dict) -> dict:
                        actuator_inertias=parameters.floats(values['actuator_inertias'],
                                                            'actuator_inertias', 3),
                        gravity=values['gravity'], joint_names=tuple(values['joint_names']))
-    if not values['playback_rate'] >= 0.0:
-        raise ValueError(f'playback_rate must be >= 0, got {values["playback_rate"]}')
+    if not (math.isfinite(values['playback_rate']) and values['playback_rate'] >= 0.0):
+        raise ValueError(f'playback_rate must be a finite number >= 0, '
+                         f'got {values["playback_rate"]}')
     return {'arm': arm, 'playback_rate': values['playback_rate']}
 
 

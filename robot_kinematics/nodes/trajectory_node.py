@@ -34,13 +34,12 @@ PARAMETERS = {
 
 def build_move(values: dict) -> dict:
     """Build the sampled move of a full parameter set; ValueError when there is none."""
-    if len(values['joint_names']) != 3:
-        raise ValueError(f'joint_names must hold 3 names, got {values["joint_names"]}')
-    arm = ThreeLinkArm(lengths=parameters.floats(values['lengths'], 'lengths', 3))
+    arm = ThreeLinkArm(lengths=parameters.floats(values['lengths'], 'lengths', 3),
+                       joint_names=tuple(values['joint_names']))
     move = straight_line(arm, parameters.floats(values['start'], 'start', 3),
                          parameters.floats(values['end'], 'end', 3), values['peak_speed'],
                          values['period'], values['profile'], values['elbow'])
-    return {'move': move, 'frame': values['base_frame'], 'joint_names': values['joint_names']}
+    return {'move': move, 'frame': values['base_frame'], 'joint_names': arm.joint_names}
 
 
 class TrajectoryNode(Node):
