@@ -6,6 +6,7 @@ The ROS-free numerical core: NumPy only, vectorised over batches.
 Units are SI throughout: m, rad, s, kg, kg m^2, N m.
 """
 
+from robot_kinematics.core.angles import wrap_to_pi
 from robot_kinematics.core.arm3 import jacobian, jacobian_derivative, joint_angles, joint_rates
 from robot_kinematics.core.arm3 import tool_position
 from robot_kinematics.core.dh import DHChain, forward_kinematics
@@ -15,13 +16,16 @@ from robot_kinematics.core.dynamics import TERM_NAMES, TorqueTerms, velocity_coe
 from robot_kinematics.core.ik6 import CONFIGURATIONS, IKSolutions, IKStatus, rank_by_seed
 from robot_kinematics.core.ik6 import solve_ik
 from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
-from robot_kinematics.core.trajectory import LineTrajectory, PROFILES, straight_line
+from robot_kinematics.core.rotations import pose_matrices, quaternions_from_matrices
+from robot_kinematics.core.trajectory import LineTrajectory, move_duration, PROFILES
+from robot_kinematics.core.trajectory import straight_line
 from robot_kinematics.core.validation import SampleError
 
 __all__ = [
     'CONFIGURATIONS', 'DHChain', 'IKSolutions', 'IKStatus', 'LineTrajectory', 'PROFILES',
     'SampleError', 'SixLinkArm', 'TERM_NAMES', 'ThreeLinkArm', 'TorqueTerms',
     'forward_kinematics', 'gravity_torque', 'jacobian', 'jacobian_derivative', 'joint_angles',
-    'joint_rates', 'joint_torque_terms', 'link_inertia_matrix', 'mass_matrix', 'rank_by_seed',
-    'solve_ik', 'straight_line', 'tool_position', 'velocity_coefficients',
+    'joint_rates', 'joint_torque_terms', 'link_inertia_matrix', 'mass_matrix', 'move_duration',
+    'pose_matrices', 'quaternions_from_matrices', 'rank_by_seed', 'solve_ik', 'straight_line',
+    'tool_position', 'velocity_coefficients', 'wrap_to_pi',
 ]
