@@ -161,6 +161,7 @@ def test_rank_by_seed_puts_the_nearest_valid_solution_first(rng, arm6):
     (np.diag([2.0, 1.0, 1.0, 1.0]), 'rigid'),
     (np.full((4, 4), np.nan), 'NaN'),
     (np.eye(3), r'shape \(\.\.\., 4, 4\)'),
+    (np.diag([1.0, 1.0, 1.0, 1.0]) + np.eye(4, k=3) * 1e300, 'beyond'),
 ])
 def test_bad_poses_are_rejected_with_a_reason(arm6, bad, message):
     with pytest.raises(ValueError, match=message):

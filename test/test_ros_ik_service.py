@@ -63,6 +63,7 @@ def test_a_seed_picks_the_nearest_solution(solve, index):
     ({'position': [math.inf, 0.0, 0.3]}, 'INVALID_GOAL_CONSTRAINTS', 'infinite'),
     ({'quaternion': [0.0, 0.0, 0.0, 0.0]}, 'INVALID_GOAL_CONSTRAINTS', 'norm 0'),
     ({'quaternion': [0.0, 0.0, 0.0, 2.0]}, 'INVALID_GOAL_CONSTRAINTS', 'norm 2'),
+    ({'position': [1e9, 0.0, 0.3]}, 'INVALID_GOAL_CONSTRAINTS', 'beyond'),
     ({'position': [3.0, 0.0, 0.3]}, 'NO_IK_SOLUTION', 'OUT_OF_REACH'),
     ({'seed': [0.0] * 5}, 'INVALID_ROBOT_STATE', '6 positions'),
     ({'seed': [math.nan] * 6}, 'INVALID_ROBOT_STATE', 'NaN'),

@@ -160,6 +160,8 @@ BAD_TRAJECTORIES = [
     (trajectory(points=[point(0), point(1), point(1)]), 'point 2 is at 0.1 s'),
     (trajectory(points=[point(0), point(1, velocities=[], accelerations=[])]),
      'some points have velocities'),
+    (trajectory(points=[point(k, velocities=[1e200] * 3) for k in range(3)]),
+     'torques overflow'),
 ]
 
 

@@ -53,6 +53,10 @@ BLOCK_SIZE = 2048
 RIGIDITY_TOLERANCE = 1e-6
 """Largest accepted deviation of a pose's rotation from orthonormal."""
 
+POSITION_BOUND = 1e6
+"""Largest accepted tool coordinate, m: far beyond any reach, and it keeps every
+intermediate value finite."""
+
 
 class IKStatus(IntEnum):
     """Why a solution is or is not valid; higher values win when several apply."""
@@ -127,10 +131,14 @@ def solve_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = True,
     Raises
     ------
     SampleError
-        For a pose that is not a rigid transform, naming the first one.
+        For a pose that is not a rigid transform or lies beyond
+        :data:`POSITION_BOUND`, naming the first one.
 
     """
     pose = finite_array(T_base_tool, 'T_base_tool', (4, 4))
+    index = first_bad(np.ravel(np.abs(pose[..., :3, 3]).max(axis=-1) > POSITION_BOUND))
+    if index is not None:
+        raise SampleError(index, f'pose {index} has a coordinate beyond {POSITION_BOUND:g} m')
     options = (wrap, wrist_flip, tolerance)
     if pose.ndim == 2:
         return _solve_one(arm, pose, *options)

@@ -63,7 +63,7 @@ class DynamicsNode(Node):
         self._torque_publisher = self.create_publisher(JointTorques, 'joint_torques', STREAM)
         self._term_publishers = {name: self.create_publisher(JointState, f'joint_torques/{name}',
                                                              STREAM) for name in TERM_NAMES}
-        self._queue, self._next, self._playback_start = [], 0, 0.0
+        self._queue, self._times, self._next, self._playback_start = [], np.zeros(0), 0, 0.0
         self._timer = self.create_timer(PLAYBACK_TICK, self._play)
         self._timer.cancel()
         self._subscription = self.create_subscription(JointTrajectory, 'joint_trajectory',
@@ -74,13 +74,16 @@ class DynamicsNode(Node):
         self.get_logger().info(f'dynamics parameters updated: {model}')
 
     def _on_trajectory(self, trajectory: JointTrajectory) -> None:
-        arm = self._model['arm']
         try:
-            times, q, qd, qdd, derived = conversions.trajectory_arrays(trajectory,
-                                                                       arm.joint_names)
+            self._accept(trajectory)
         except ValueError as error:
             self.get_logger().warning(f'rejected a trajectory: {error}')
-            return
+        except Exception as error:  # a subscription callback must not end the node
+            self.get_logger().error(f'failed on a trajectory: {error!r}')
+
+    def _accept(self, trajectory: JointTrajectory) -> None:
+        arm = self._model['arm']
+        times, q, qd, qdd, derived = conversions.trajectory_arrays(trajectory, arm.joint_names)
         if derived:
             self.get_logger().info('the trajectory has no velocities and accelerations: derived '
                                    'them from the positions by finite differences')
@@ -88,6 +91,8 @@ class DynamicsNode(Node):
         if header.stamp.sec == 0 and header.stamp.nanosec == 0:
             header = Header(stamp=self.get_clock().now().to_msg(), frame_id=header.frame_id)
         terms = joint_torque_terms(arm, q, qd, qdd)
+        if not np.isfinite(terms.total).all():
+            raise ValueError('its torques overflow (velocities or accelerations too large)')
         messages = conversions.torque_messages(header, arm.joint_names, times, terms)
         self._timer.cancel()
         self._queue, self._next, self._times = messages, 0, times

@@ -80,6 +80,7 @@ class IKServiceNode(Node):
             return response
         try:
             pose = conversions.matrix_from_pose(request.pose)
+            solutions = solve_ik(arm, pose, wrap=solver['wrap'], wrist_flip=solver['wrist_flip'])
         except ValueError as error:
             response.error_code = SolveIK.Response.INVALID_GOAL_CONSTRAINTS
             response.message = f'invalid pose: {error}'
@@ -90,7 +91,6 @@ class IKServiceNode(Node):
             response.error_code = SolveIK.Response.INVALID_ROBOT_STATE
             response.message = f'invalid seed: {error}'
             return response
-        solutions = solve_ik(arm, pose, wrap=solver['wrap'], wrist_flip=solver['wrist_flip'])
         if seed is not None and solutions.valid.any():
             response.nearest = int(rank_by_seed(solutions, seed)[0])
         conversions.fill_solve_ik_response(response, solutions, arm.joint_names,
