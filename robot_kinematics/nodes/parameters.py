@@ -5,8 +5,8 @@ Declaring, validating and applying a node's parameters.
 
 A node describes its parameters as ``{name: (default, description)}`` and
 gives a ``build(values)`` function that turns a full set of values into what
-the node runs on, raising ``ValueError`` (or ``TypeError``) with the reason
-when they do not fit together. A change is validated by building from the
+the node runs on, raising ``ValueError`` with the reason when they do not fit
+together (any other exception rejects the change too). A change is validated by building from the
 current values overlaid with the change (ros2/demos ``set_parameters_callback``):
 a failure rejects it with that reason, a success is applied after the set.
 """
@@ -30,7 +30,7 @@ def guard(node, specs: dict, build, apply) -> None:
         values.update({p.name: p.value for p in parameters if p.name in specs})
         try:
             built = build(values)
-        except (TypeError, ValueError) as error:
+        except Exception as error:  # any failure to build rejects the change; the node lives on
             node.get_logger().warning(f'rejected parameters: {error}')
             return SetParametersResult(successful=False, reason=str(error))
         pending.append(built)
