@@ -80,3 +80,19 @@ def test_the_demo_runs_the_experiment_over_dds(ros_domain):
               if line.split() and line.split()[0] in ('coriolis', 'gravity', 'effective_inertia')}
     assert ratios == pytest.approx({'coriolis': 4.0, 'gravity': 1.0, 'effective_inertia': 4.0},
                                    rel=1e-6)
+
+
+@pytest.mark.parametrize('name', sorted(processes.NODE_MODULES))
+def test_each_node_starts_without_launch_and_stops_cleanly(client_node, ros_domain, name):
+    from robot_kinematics import ros_client
+    alias = f'{name}_startup_check'
+    process = processes.start_node(name, ('--params-file', processes.params_file(),
+                                          '-r', f'__node:={alias}'),
+                                   env=processes.isolated_environment(ros_domain))
+    try:
+        ros_client.wait_until(client_node, lambda: alias in client_node.get_node_names(), 30.0,
+                              f'{alias} to appear on the graph')
+        assert process.poll() is None
+    finally:
+        status = processes.stop(process)
+    assert status == 0  # SIGTERM ends spin through ExternalShutdownException, not a crash
