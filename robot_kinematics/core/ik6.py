@@ -136,42 +136,51 @@ def solve_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = True,
 
     """
     pose = finite_array(T_base_tool, 'T_base_tool', (4, 4))
-    index = first_bad(np.ravel(np.abs(pose[..., :3, 3]).max(axis=-1) > POSITION_BOUND))
-    if index is not None:
-        raise SampleError(index, f'pose {index} has a coordinate beyond {POSITION_BOUND:g} m')
     options = (wrap, wrist_flip, tolerance)
     if pose.ndim == 2:
         return _solve_one(arm, pose, *options)
     pose, lead = batch(pose, 2)
+    _raise_for_first(np.abs(pose[:, :3, 3]).max(axis=1) > POSITION_BOUND, _too_far)
     parts = [_solve_block(arm, pose[start:start + BLOCK_SIZE], *options)
              for start in range(0, pose.shape[0], BLOCK_SIZE)]
     q, status, position_error, orientation_error, not_rigid = (
         np.concatenate(arrays) if len(parts) != 1 else arrays[0] for arrays in zip(*parts))
-    _raise_if_not_rigid(not_rigid)
+    _raise_for_first(not_rigid, _not_a_transform)
     return IKSolutions(q.reshape(lead + (4, 6)), status.reshape(lead + (4,)),
                        position_error.reshape(lead + (4,)), orientation_error.reshape(lead + (4,)))
 
 
-def _raise_if_not_rigid(not_rigid) -> None:
-    index = first_bad(np.atleast_1d(not_rigid))
+def _raise_for_first(bad: np.ndarray, error) -> None:
+    index = first_bad(bad)
     if index is not None:
-        raise SampleError(index, f'pose {index} is not a rigid transform: its rotation must be '
-                          f'orthonormal and right-handed and its last row [0 0 0 1]')
+        raise error(index)
+
+
+def _not_a_transform(index: int) -> SampleError:
+    return SampleError(index, f'pose {index} is not a rigid transform: its rotation must be '
+                       f'orthonormal and right-handed and its last row [0 0 0 1]')
+
+
+def _too_far(index: int) -> SampleError:
+    return SampleError(index, f'pose {index} has a coordinate beyond {POSITION_BOUND:g} m')
 
 
 def _solve_one(arm: SixLinkArm, pose: np.ndarray, wrap, wrist_flip, tolerance) -> IKSolutions:
     """Solve one pose on Python floats: no per-call array overhead."""
     entries = pose.ravel().tolist()
     columns = [entries[i::4][:3] for i in range(4)] + [entries[12:]]
-    _raise_if_not_rigid(_not_rigid(*columns))
-    solutions, flags = _four_solutions(arm, *columns[0:4:2], columns[3], wrist_flip, tolerance,
-                                       SCALAR)
+    if max(abs(entries[3]), abs(entries[7]), abs(entries[11])) > POSITION_BOUND:
+        raise _too_far(0)
+    if _not_rigid(*columns):
+        raise _not_a_transform(0)
+    solutions, pose_status = _four_solutions(arm, *columns[0:4:2], columns[3], wrist_flip,
+                                             tolerance, SCALAR)
     q = np.array(solutions)
     if wrap:
         q = wrap_to_pi(q)
     rows = q.tolist()
     residuals = np.array([_residuals(arm, row, columns[:4], SCALAR) for row in rows])
-    status = np.array([_status(arm, row, *flags, SCALAR) for row in rows], dtype=np.int8)
+    status = np.array([_status(arm, row, pose_status, SCALAR) for row in rows], dtype=np.int8)
     return IKSolutions(q, status, residuals[:, 0], residuals[:, 1])
 
 
@@ -180,14 +189,14 @@ def _solve_block(arm: SixLinkArm, pose: np.ndarray, wrap, wrist_flip, tolerance)
     entries = np.ascontiguousarray(pose.reshape(-1, 16).T)
     columns = [entries[i:12:4] for i in range(4)] + [entries[12:]]
     not_rigid = _not_rigid(*columns)
-    solutions, flags = _four_solutions(arm, *columns[0:4:2], columns[3], wrist_flip, tolerance,
-                                       ARRAY)
+    solutions, pose_status = _four_solutions(arm, *columns[0:4:2], columns[3], wrist_flip,
+                                             tolerance, ARRAY)
     q = np.empty((6, 4, pose.shape[0]))
     for k, solution in enumerate(solutions):
         q[:, k] = solution
     if wrap:
         q = wrap_to_pi(q)
-    status = np.broadcast_to(_status(arm, q, *flags, ARRAY), q.shape[1:]).astype(np.int8)
+    status = np.broadcast_to(_status(arm, q, pose_status, ARRAY), q.shape[1:]).astype(np.int8)
     position_error, orientation_error = _residuals(arm, q, columns[:4], ARRAY)
     return (np.moveaxis(q, 0, -1).transpose(1, 0, 2), status.T, position_error.T,
             orientation_error.T, not_rigid)
@@ -215,7 +224,7 @@ def _four_solutions(arm: SixLinkArm, n, a, p, wrist_flip: bool, tolerance: float
     Follow the paper's procedure on columns of ``n``, ``a``, ``p``.
 
     Returns the four solutions in :data:`CONFIGURATIONS` order, each a list of
-    six angle columns, and the flags ``(shoulder, wrist, elbow, out_of_reach)``.
+    six angle columns, and the :class:`IKStatus` code the pose gives all four.
     """
     (nx, ny, nz), (ax, ay, az), (px, py, pz) = n, a, p
     wrist_x, wrist_y, wrist_z = px - arm.le * ax, py - arm.le * ay, pz - arm.le * az
@@ -254,8 +263,14 @@ def _four_solutions(arm: SixLinkArm, n, a, p, wrist_flip: bool, tolerance: float
 
     up = [theta1, gamma + beta, -theta3, psi - gamma - beta + theta3, theta5, theta6]
     down = [theta1, gamma - beta, theta3, psi - gamma + beta - theta3, theta5, theta6]
-    return ([up, down, _mirrored(up), _mirrored(down)],
-            (shoulder_singular, wrist_singular, elbow_singular, out_of_reach))
+    # Codes are ordered by precedence, so the status is the largest that applies.
+    pose_status = IKStatus.OK
+    for code, applies in ((IKStatus.OUT_OF_REACH, out_of_reach),
+                          (IKStatus.SHOULDER_SINGULAR, shoulder_singular),
+                          (IKStatus.WRIST_SINGULAR, wrist_singular),
+                          (IKStatus.ELBOW_SINGULAR, elbow_singular)):
+        pose_status = xp.maximum(pose_status, code * applies)
+    return [up, down, _mirrored(up), _mirrored(down)], pose_status
 
 
 def _mirrored(q):
@@ -263,16 +278,14 @@ def _mirrored(q):
     return [q[0] + np.pi, np.pi - q[1], -q[2], -q[3], np.pi - q[4], q[5] + np.pi]
 
 
-def _status(arm: SixLinkArm, q, shoulder, wrist, elbow, out_of_reach, xp):
-    """Return the :class:`IKStatus` code of a solution (columns), the highest that applies."""
+def _status(arm: SixLinkArm, q, pose_status, xp):
+    """Return the :class:`IKStatus` of a solution (columns): the pose's, or JOINT_LIMIT."""
+    if not arm.limited_joints:
+        return pose_status
     beyond_limits = False
     for k, low, high in arm.limited_joints:
         beyond_limits = beyond_limits | (q[k] < low) | (q[k] > high)
-    return xp.where(out_of_reach, IKStatus.OUT_OF_REACH, xp.where(
-        beyond_limits, IKStatus.JOINT_LIMIT, xp.where(
-            shoulder, IKStatus.SHOULDER_SINGULAR, xp.where(
-                wrist, IKStatus.WRIST_SINGULAR, xp.where(
-                    elbow, IKStatus.ELBOW_SINGULAR, IKStatus.OK)))))
+    return xp.maximum(pose_status, IKStatus.JOINT_LIMIT * beyond_limits)
 
 
 def _residuals(arm: SixLinkArm, q, goal, xp):
