@@ -15,15 +15,12 @@ import os
 import pathlib
 import tempfile
 
-import numpy as np
 import rclpy
 from robot_kinematics import cli, processes, ros_client
 from robot_kinematics.conversions import seconds_from_time
-from robot_kinematics.core.dh import forward_kinematics
-from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.rotations import quaternions_from_matrices
 from robot_kinematics.nodes.qos import LATCHED
-from robot_kinematics.paper import TABLE1_Q_DEG
+from robot_kinematics.paper import table1_pose
 from robot_kinematics.ros_cli import peaks, response_records
 from robot_kinematics_msgs.srv import SolveIK
 from trajectory_msgs.msg import JointTrajectory
@@ -70,7 +67,7 @@ def run(domain_id: int | None = None) -> int:
 
 def solve_table1(node) -> list[dict]:
     """Call ``solve_ik`` with the pose of Table 1's configuration."""
-    pose = forward_kinematics(SixLinkArm().chain, np.radians(TABLE1_Q_DEG))
+    pose = table1_pose()
     request = ros_client.solve_ik_request(pose[:3, 3], quaternions_from_matrices(pose[:3, :3]))
     response = ros_client.call(node, node.create_client(SolveIK, 'solve_ik'), request, TIMEOUT)
     return response_records(response)

@@ -30,9 +30,14 @@ SAMPLES_PER_MOVE = 400
 """Sample intervals per move, the same at every speed so the samples share tau."""
 
 
+def table1_pose(arm: SixLinkArm = SixLinkArm()) -> np.ndarray:
+    """Return ``T_base_tool`` of Table 1's configuration, through forward kinematics."""
+    return forward_kinematics(arm.chain, np.radians(TABLE1_Q_DEG))
+
+
 def table1(arm: SixLinkArm = SixLinkArm()) -> tuple[np.ndarray, IKSolutions]:
     """Return the Table 1 pose ``T_base_tool`` and its four solutions."""
-    pose = forward_kinematics(arm.chain, np.radians(TABLE1_Q_DEG))
+    pose = table1_pose(arm)
     return pose, solve_ik(arm, pose)
 
 

@@ -24,13 +24,20 @@ def table(header: list[str], rows: list[list], floats: str = '{:.6f}') -> str:
                      for row in cells)
 
 
+def records(configurations, q, valid, status, position_errors, orientation_errors) -> list[dict]:
+    """Zip per-solution columns into dicts with the README's JSON keys (SI units)."""
+    return [{'configuration': label, 'q_rad': [float(v) for v in angles], 'valid': bool(ok),
+             'status': name, 'position_error_m': float(position_error),
+             'orientation_error_rad': float(orientation_error)}
+            for label, angles, ok, name, position_error, orientation_error in zip(
+                configurations, q, valid, status, position_errors, orientation_errors)]
+
+
 def solution_records(solutions: IKSolutions) -> list[dict]:
-    """Turn the four solutions of one pose into dicts with the README's JSON keys."""
-    return [{'configuration': label, 'q_rad': solutions.q[i].tolist(),
-             'valid': bool(solutions.valid[i]), 'status': IKStatus(solutions.status[i]).name,
-             'position_error_m': float(solutions.position_error[i]),
-             'orientation_error_rad': float(solutions.orientation_error[i])}
-            for i, label in enumerate(CONFIGURATIONS)]
+    """Turn the four solutions of one pose into :func:`records`."""
+    return records(CONFIGURATIONS, solutions.q, solutions.valid,
+                   [IKStatus(code).name for code in solutions.status],
+                   solutions.position_error, solutions.orientation_error)
 
 
 def solutions_table(records: list[dict], nearest: int | None = None) -> str:

@@ -13,6 +13,7 @@ import json
 import rclpy
 
 from robot_kinematics import paper, report, ros_client
+from robot_kinematics.conversions import seconds_from_time
 from robot_kinematics.core.dynamics import TERM_NAMES
 from robot_kinematics.nodes import runner
 from robot_kinematics.nodes.dynamics_node import DynamicsNode
@@ -22,13 +23,10 @@ from robot_kinematics_msgs.srv import SolveIK
 
 
 def response_records(response) -> list[dict]:
-    """Turn a SolveIK response into :func:`robot_kinematics.report.solution_records` dicts."""
-    return [{'configuration': label, 'q_rad': list(solution.position), 'valid': valid,
-             'status': status, 'position_error_m': position_error,
-             'orientation_error_rad': orientation_error}
-            for label, solution, valid, status, position_error, orientation_error in zip(
-                response.configurations, response.solutions, response.valid, response.status,
-                response.position_errors, response.orientation_errors)]
+    """Turn a SolveIK response into :func:`robot_kinematics.report.records`."""
+    return report.records(response.configurations, [s.position for s in response.solutions],
+                          response.valid, response.status, response.position_errors,
+                          response.orientation_errors)
 
 
 def solve(position, quaternion, frame_id: str, seed, timeout: float, as_json: bool):
@@ -64,10 +62,10 @@ def echo_torques(joint: int, count: int, timeout: float, as_json: bool):
             print(f'joint {joint} torque terms on joint_torques')
             print(report.table(header, []))
         while count <= 0 or shown < count:
-            collector.wait_for(shown + 1, timeout)
-            message = collector.messages[shown]
+            collector.wait_for(1, timeout)
+            message = collector.messages.pop(0)  # printed messages are not kept
             shown += 1
-            stamp = message.header.stamp.sec + message.header.stamp.nanosec * 1e-9
+            stamp = seconds_from_time(message.header.stamp)
             values = [getattr(message, name)[joint - 1] for name in TERM_NAMES]
             if as_json:
                 print(json.dumps({'stamp_s': stamp, 'joint_names': list(message.joint_names),

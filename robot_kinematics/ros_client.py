@@ -132,17 +132,18 @@ class TorqueCollector:
         ``time_from_start``.
         """
         wanted = point_stamps(trajectory)
+        found, scanned = {}, 0
 
-        def matching():
-            found = {}
-            for message in self.messages:
+        def complete():
+            nonlocal scanned
+            for message in self.messages[scanned:]:
                 stamp = nanoseconds(message.header.stamp)
                 if stamp in wanted:
                     found[stamp] = message
-            return found
-        wait_until(self._node, lambda: len(matching()) == len(wanted), timeout,
+            scanned = len(self.messages)
+            return len(found) == len(wanted)
+        wait_until(self._node, complete, timeout,
                    f'the torques of a {len(wanted)}-point trajectory')
-        found = matching()
         return [found[stamp] for stamp in sorted(found)]
 
     def wait_for_publisher(self, timeout: float = 10.0) -> None:

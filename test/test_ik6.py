@@ -5,7 +5,9 @@
 import numpy as np
 import pytest
 
+from robot_kinematics.core import ik6
 from robot_kinematics.core.angles import wrap_to_pi
+from robot_kinematics.core.backend import ARRAY, SCALAR
 from robot_kinematics.core.dh import forward_kinematics
 from robot_kinematics.core.ik6 import CONFIGURATIONS, IKStatus, rank_by_seed, solve_ik
 from robot_kinematics.core.models import SixLinkArm
@@ -35,20 +37,22 @@ def test_valid_solutions_reproduce_the_pose_and_contain_the_original(rng, arm6):
     assert gap.max() < 1e-8
 
 
-def test_the_residuals_measure_a_wrong_solution(arm6):
+def test_the_residuals_measure_how_far_a_solution_misses(arm6):
+    """Solutions of one pose, measured against a goal 1 mm higher and turned 1 mrad about z."""
     pose = forward_kinematics(arm6.chain, np.radians([10, 45, -60, -30, 45, 30]))
-    shifted = pose.copy()
-    shifted[:3, 3] += (0.0, 0.0, 1e-3)
-    solutions = solve_ik(arm6, pose)
-    moved = solve_ik(arm6, shifted)
-    assert solutions.position_error.max() < 1e-12
-    assert np.all(moved.position_error < 1e-12)  # a shifted pose is still reachable
-    # A rotation off by 1 mrad about z: the residual of the old solution is 1 mrad.
+    q = solve_ik(arm6, pose).q
     c, s = np.cos(1e-3), np.sin(1e-3)
-    turned = pose @ np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
-    fk_of_old = forward_kinematics(arm6.chain, solutions.q)
-    chord = np.linalg.norm(fk_of_old[:, :3, :3] - turned[:3, :3], axis=(1, 2))
-    np.testing.assert_allclose(2 * np.arcsin(chord / (2 * np.sqrt(2))), 1e-3, rtol=1e-9)
+    goal = pose @ np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+    goal[2, 3] += 1e-3
+    one_pose = [goal[:3, column].tolist() for column in range(4)]
+    for row in q.tolist():
+        position_error, orientation_error = ik6._residuals(arm6, row, one_pose, SCALAR)
+        assert position_error == pytest.approx(1e-3, rel=1e-9)
+        assert orientation_error == pytest.approx(1e-3, rel=1e-9)
+    batch_of_one = [tuple(goal[r:r + 1, column] for r in range(3)) for column in range(4)]
+    position_error, orientation_error = ik6._residuals(arm6, q.T[:, :, None], batch_of_one, ARRAY)
+    np.testing.assert_allclose(position_error, 1e-3, rtol=1e-9)
+    np.testing.assert_allclose(orientation_error, 1e-3, rtol=1e-9)
 
 
 def test_table1_angle_relations():

@@ -3,18 +3,14 @@
 """Angle helpers, in radians."""
 
 import numpy as np
+import numpy.typing as npt
 
-from robot_kinematics.core.backend import ARRAY
 
-
-def wrap_to_pi(angle, xp=ARRAY):
+def wrap_to_pi(angle: npt.ArrayLike) -> np.ndarray:
     r"""
     Wrap angles to the half-open interval (-pi, pi].
 
     .. math:: w = x - 2\pi \lceil (x - \pi) / 2\pi \rceil
-
-    ``angle`` is a float (with ``xp=SCALAR``) or array_like.
     """
-    if xp is ARRAY:
-        angle = np.asarray(angle, dtype=np.float64)
-    return angle - 2.0 * np.pi * xp.ceil((angle - np.pi) / (2.0 * np.pi))
+    angle = np.asarray(angle, dtype=np.float64)
+    return angle - 2.0 * np.pi * np.ceil((angle - np.pi) / (2.0 * np.pi))

@@ -20,7 +20,7 @@ import numpy.typing as npt
 
 from robot_kinematics.core.backend import ARRAY
 from robot_kinematics.core.models import ThreeLinkArm
-from robot_kinematics.core.validation import finite_array, first_bad, SampleError
+from robot_kinematics.core.validation import first_bad, rows, SampleError
 
 ELBOWS = ('up', 'down')
 """Elbow branches: ``up`` is ``theta3 <= 0`` (elbow above the shoulder-tool line)."""
@@ -53,7 +53,7 @@ def tool_position(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
         Tool positions, m.
 
     """
-    c1, s1, rho, height, _, _ = _trig(arm, finite_array(q, 'q', (3,)).reshape(-1, 3))
+    c1, s1, rho, height, _, _ = _trig(arm, rows(q, 'q', 3))
     return np.stack([rho * c1, rho * s1, arm.lengths[0] + height], axis=-1)
 
 
@@ -83,7 +83,7 @@ def joint_angles(arm: ThreeLinkArm, position: npt.ArrayLike, elbow: str = 'up') 
     """
     if elbow not in ELBOWS:
         raise ValueError(f"elbow must be 'up' or 'down', got {elbow!r}")
-    position = finite_array(position, 'position', (3,)).reshape(-1, 3)
+    position = rows(position, 'position', 3)
     l1, l2, l3 = arm.lengths
     reach = np.hypot(position[:, 0], position[:, 1])
     height = position[:, 2] - l1
@@ -116,8 +116,11 @@ def jacobian(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
         ``J[n, i, j] = d p_i / d q_j``, m/rad.
 
     """
-    q = finite_array(q, 'q', (3,)).reshape(-1, 3)
-    c1, s1, rho, height, c23, s23 = _trig(arm, q)
+    return _jacobian(arm, _trig(arm, rows(q, 'q', 3)))
+
+
+def _jacobian(arm: ThreeLinkArm, trig) -> np.ndarray:
+    c1, s1, rho, height, c23, s23 = trig
     l3 = arm.lengths[2]
     zero = np.zeros_like(rho)
     return np.stack([
@@ -143,9 +146,11 @@ def jacobian_derivative(arm: ThreeLinkArm, q: npt.ArrayLike, qd: npt.ArrayLike) 
         m/(rad s).
 
     """
-    q = finite_array(q, 'q', (3,)).reshape(-1, 3)
-    qd = finite_array(qd, 'qd', (3,)).reshape(-1, 3)
-    c1, s1, rho, height, c23, s23 = _trig(arm, q)
+    return _jacobian_derivative(arm, _trig(arm, rows(q, 'q', 3)), rows(qd, 'qd', 3))
+
+
+def _jacobian_derivative(arm: ThreeLinkArm, trig, qd: np.ndarray) -> np.ndarray:
+    c1, s1, rho, height, c23, s23 = trig
     l3 = arm.lengths[2]
     w1, w23 = qd[:, 0], qd[:, 1] + qd[:, 2]
     rho_dot = -(height * qd[:, 1] + l3 * s23 * qd[:, 2])
@@ -191,16 +196,17 @@ def joint_rates(arm: ThreeLinkArm, q: npt.ArrayLike, tool_velocity: npt.ArrayLik
         naming the first singular sample.
 
     """
-    J = jacobian(arm, q)
+    trig = _trig(arm, rows(q, 'q', 3))
+    J = _jacobian(arm, trig)
     _, l2, l3 = arm.lengths
     conditioning = np.abs(np.linalg.det(J)) / (l2 * l3 * (l2 + l3))
     index = first_bad(conditioning < SINGULARITY_TOLERANCE)
     if index is not None:
         raise SampleError(index, f'sample {index} is at a kinematic singularity (tool on the '
                           f'base axis or elbow stretched): joint rates are undefined')
-    velocity = finite_array(tool_velocity, 'tool_velocity', (3,)).reshape(-1, 3)
-    acceleration = finite_array(tool_acceleration, 'tool_acceleration', (3,)).reshape(-1, 3)
+    velocity = rows(tool_velocity, 'tool_velocity', 3)
+    acceleration = rows(tool_acceleration, 'tool_acceleration', 3)
     qd = np.linalg.solve(J, velocity[..., None])[..., 0]
-    Jdot_qd = np.einsum('nij,nj->ni', jacobian_derivative(arm, q, qd), qd)
+    Jdot_qd = np.einsum('nij,nj->ni', _jacobian_derivative(arm, trig, qd), qd)
     qdd = np.linalg.solve(J, (acceleration - Jdot_qd)[..., None])[..., 0]
     return qd, qdd

@@ -45,14 +45,14 @@ def _scalar_cos_sin_many(angles) -> tuple[list[float], list[float]]:
 
 
 SCALAR = SimpleNamespace(
-    atan2=math.atan2, sqrt=math.sqrt, asin=math.asin, ceil=math.ceil, cos_sin=_scalar_cos_sin,
+    atan2=math.atan2, sqrt=math.sqrt, asin=math.asin, cos_sin=_scalar_cos_sin,
     cos_sin_many=_scalar_cos_sin_many,
     where=lambda condition, if_true, if_false: if_true if condition else if_false,
     clip=lambda value, low, high: min(max(value, low), high), minimum=min, maximum=max)
 """Python floats through the ``math`` module."""
 
 ARRAY = SimpleNamespace(
-    atan2=np.arctan2, sqrt=np.sqrt, asin=np.arcsin, ceil=np.ceil, cos_sin=_array_cos_sin,
+    atan2=np.arctan2, sqrt=np.sqrt, asin=np.arcsin, cos_sin=_array_cos_sin,
     cos_sin_many=lambda columns: _array_cos_sin(np.asarray(columns)),
     where=np.where, clip=np.clip, minimum=np.minimum, maximum=np.maximum)
 """1-D float64 arrays through NumPy."""

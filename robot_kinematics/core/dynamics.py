@@ -23,7 +23,7 @@ import numpy.typing as npt
 
 from robot_kinematics.core.backend import ARRAY
 from robot_kinematics.core.models import ThreeLinkArm
-from robot_kinematics.core.validation import finite_array
+from robot_kinematics.core.validation import rows
 
 BLOCK_SIZE = 16384
 """Samples evaluated per pass, so that the work arrays stay in the CPU cache."""
@@ -102,7 +102,7 @@ def _states(q, qd=None, qdd=None) -> list[np.ndarray]:
     arrays = []
     for name, value in (('q', q), ('qd', qd), ('qdd', qdd)):
         if value is not None:
-            arrays.append(np.ascontiguousarray(finite_array(value, name, (3,)).reshape(-1, 3).T))
+            arrays.append(np.ascontiguousarray(rows(value, name, 3).T))
     if len({a.shape for a in arrays}) > 1:
         shapes = [a.T.shape for a in arrays]
         raise ValueError(f'q, qd and qdd must have the same shape, got {shapes}')

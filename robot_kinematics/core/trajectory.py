@@ -89,6 +89,11 @@ def move_duration(start: npt.ArrayLike, end: npt.ArrayLike, peak_speed: float,
 
     Raises ``ValueError`` when the points coincide or the speed is not > 0.
     """
+    return _segment(start, end, peak_speed, profile)[3]
+
+
+def _segment(start, end, peak_speed: float, profile: str):
+    """Validate a move; return ``start``, ``end`` (arrays), its length (m) and duration (s)."""
     start = finite_array(start, 'start', (3,))
     end = finite_array(end, 'end', (3,))
     length = float(np.linalg.norm(end - start))
@@ -96,7 +101,7 @@ def move_duration(start: npt.ArrayLike, end: npt.ArrayLike, peak_speed: float,
         raise ValueError('start and end must differ')
     if not (np.isfinite(peak_speed) and peak_speed > 0.0):
         raise ValueError(f'peak_speed must be a finite speed > 0 m/s, got {peak_speed}')
-    return profile_shape(profile, np.zeros(1))[3] * length / peak_speed
+    return start, end, length, profile_shape(profile, np.zeros(1))[3] * length / peak_speed
 
 
 def straight_line(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
@@ -128,9 +133,7 @@ def straight_line(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
         singularity, naming the first bad sample.
 
     """
-    duration = move_duration(start, end, peak_speed, profile)
-    start, end = np.asarray(start, dtype=np.float64), np.asarray(end, dtype=np.float64)
-    length = float(np.linalg.norm(end - start))
+    start, end, length, duration = _segment(start, end, peak_speed, profile)
     if not (np.isfinite(period) and 0.0 < period <= duration):
         raise ValueError(f'period must be in (0, {duration:g}] s (the duration), got {period}')
     n_steps = int(np.ceil(duration / period - 1e-9))

@@ -28,6 +28,11 @@ def finite_array(value: npt.ArrayLike, name: str, last_shape: tuple[int, ...]) -
     return array
 
 
+def rows(value: npt.ArrayLike, name: str, width: int) -> np.ndarray:
+    """Return ``value`` as finite float64 rows of shape (N, width); see :func:`finite_array`."""
+    return finite_array(value, name, (width,)).reshape(-1, width)
+
+
 def batch(array: np.ndarray, n_last: int) -> tuple[np.ndarray, tuple[int, ...]]:
     """Flatten the leading axes of ``array`` to one; also return their shape."""
     lead = array.shape[:array.ndim - n_last]
