@@ -72,7 +72,7 @@ def main():
     for n in (100_000, 1_000_000):
         poses = forward_kinematics(arm6.chain, rng.uniform(-np.pi, np.pi, (n, 6)))
         seconds = best_time(lambda: solve_ik(arm6, poses), 3 if n > 100_000 else 7)
-        report(f'batch IK, 4 solutions + residuals, N={n:.0e}', seconds, n, 'pose',
+        report(f'batch IK, 8 solutions + residuals, N={n:.0e}', seconds, n, 'pose',
                'target >= 1,000,000 pose/s')
     pose = poses[0]
     seconds = best_time(lambda: [solve_ik(arm6, pose) for _ in range(1000)], 5)

@@ -14,7 +14,6 @@ ik_service_node:
     lower_limits: [-3.141592653589793, -3.141592653589793, -3.141592653589793, -3.141592653589793, -3.141592653589793, -3.141592653589793]  # rad
     upper_limits: [3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793]  # rad
     wrap_angles: true              # (-pi, pi]; false keeps the raw branch values
-    wrist_flip: false              # true: the four solutions with sin(theta5) <= 0
 
 trajectory_node:
   ros__parameters:

@@ -1,5 +1,7 @@
 # SolveIK request: the tool pose of the paper's Table 1 configuration
-# (10, 45, -60, -30, 45, 30) deg on the default 6-link arm; m and a unit quaternion.
+# (10, 45, -60, -30, 45, 30) deg on the default 6-link arm; m and a unit quaternion. Answered
+# with success true and eight solutions: the paper's four (valid, OK), then the four with the
+# wrist flipped (OUT_OF_REACH for this pose).
 #   ros2 service call /solve_ik robot_kinematics_msgs/srv/SolveIK "$(cat solve_ik_table1.yaml)"
 pose:
   header:

@@ -90,8 +90,8 @@ def _ik(args):
         pose = pose_matrices(args.position, args.quaternion)
     else:
         raise ValueError('give --position and --quaternion, or --joints / --joints-deg')
-    solutions = solve_ik(arm, pose, wrap=not args.raw, wrist_flip=args.wrist_flip)
     seed = _joints(args, 'seed', required=False)
+    solutions = solve_ik(arm, pose, wrap=not args.raw, seed=seed)
     nearest = int(rank_by_seed(solutions, seed)[0]) if seed is not None else None
     if nearest is not None and not solutions.valid[nearest]:
         nearest = None
@@ -149,10 +149,11 @@ def _experiment(args):
 
 
 def table1_text(records: list[dict]) -> str:
-    """Format Table 1's four solutions with their heading."""
+    """Format Table 1's solutions with their heading."""
     q_text = ', '.join(f'{v:g}' for v in paper.TABLE1_Q_DEG)
     arm = SixLinkArm()
-    return (f'Table 1: the four IK solutions of the 6-link arm for ({q_text}) deg\n'
+    return (f"Table 1: the IK solutions of the 6-link arm for ({q_text}) deg (the paper's four, "
+            f'then the four it does not count)\n'
             f'(l1={arm.l1} l2={arm.l2} l3={arm.l3} l4={arm.l4} le={arm.le} m, double precision)\n'
             + report.solutions_table(records))
 
@@ -172,15 +173,14 @@ def build_parser() -> argparse.ArgumentParser:
     fk = commands.add_parser('fk', help='tool pose of the 6-link arm from joint angles')
     _add_joint_flags(fk, 'joints', 6, 'joint angles')
 
-    ik = commands.add_parser('ik', help='the four IK solutions of the 6-link arm')
+    ik = commands.add_parser('ik', help="the eight IK solutions of the 6-link arm (the paper's "
+                             'four first)')
     ik.add_argument('--position', type=float, nargs=3, metavar='M', help='tool position, m')
     ik.add_argument('--quaternion', type=float, nargs=4, metavar=('X', 'Y', 'Z', 'W'),
                     help='tool orientation, unit quaternion')
     _add_joint_flags(ik, 'joints', 6, 'or the pose of these joint angles')
     _add_joint_flags(ik, 'seed', 6, 'rank the solutions by distance to this configuration')
     ik.add_argument('--raw', action='store_true', help='keep raw branch angles (no wrapping)')
-    ik.add_argument('--wrist-flip', action='store_true',
-                    help='the four wrist-flipped solutions (sin theta5 <= 0)')
 
     trajectory = commands.add_parser('trajectory', help='straight-line move of the 3-link arm')
     _add_line_flags(trajectory)
@@ -197,7 +197,7 @@ def build_parser() -> argparse.ArgumentParser:
     commands.add_parser('demo', help='the experiment through the three nodes over DDS')
     ros = commands.add_parser('ros', help='talk to the running nodes (no ros2cli needed)')
     ros_commands = ros.add_subparsers(dest='ros_command', required=True, parser_class=_Parser)
-    solve = ros_commands.add_parser('solve', help='call solve_ik and print the four solutions')
+    solve = ros_commands.add_parser('solve', help='call solve_ik and print the eight solutions')
     solve.add_argument('--position', type=float, nargs=3, metavar='M', required=True)
     solve.add_argument('--quaternion', type=float, nargs=4, metavar=('X', 'Y', 'Z', 'W'),
                        required=True)

@@ -176,7 +176,7 @@ def torque_messages(header: Header, joint_names, time, terms: TorqueTerms) -> li
 
 
 def fill_solve_ik_response(response, solutions, joint_names, header: Header) -> None:
-    """Copy the four solutions, their labels, validity and residuals into a SolveIK response."""
+    """Copy the eight solutions, their labels, validity and residuals into a SolveIK response."""
     statuses = [IKStatus(code).name for code in solutions.status.tolist()]
     valid = solutions.valid.tolist()
     response.solutions = [joint_state(header, joint_names, q) for q in solutions.q.tolist()]
@@ -189,7 +189,7 @@ def fill_solve_ik_response(response, solutions, joint_names, header: Header) -> 
     if response.success:
         response.error_code = response.SUCCESS
         found = [label for label, ok in zip(CONFIGURATIONS, valid) if ok]
-        response.message = f'{len(found)} of 4 solutions valid: {", ".join(found)}'
+        response.message = f'{len(found)} of {len(valid)} solutions valid: {", ".join(found)}'
     else:
         response.error_code = response.NO_IK_SOLUTION
         response.message = 'no valid solution: ' + ', '.join(

@@ -3,8 +3,8 @@
 """
 The paper's two experiments, as data (no printing, no ROS).
 
-Table 1: a 6-link configuration through forward kinematics, then the four
-inverse-kinematics solutions. Section 3.2: the joint-2 torque terms of the
+Table 1: a 6-link configuration through forward kinematics, then the
+inverse-kinematics solutions (the paper's four first). Section 3.2: the joint-2 torque terms of the
 3-link arm's straight-line move at two peak tool speeds. Units: SI.
 """
 
@@ -36,7 +36,7 @@ def table1_pose(arm: SixLinkArm = SixLinkArm()) -> np.ndarray:
 
 
 def table1(arm: SixLinkArm = SixLinkArm()) -> tuple[np.ndarray, IKSolutions]:
-    """Return the Table 1 pose ``T_base_tool`` and its four solutions."""
+    """Return the Table 1 pose ``T_base_tool`` and its eight solutions."""
     pose = table1_pose(arm)
     return pose, solve_ik(arm, pose)
 

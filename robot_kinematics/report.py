@@ -34,7 +34,7 @@ def records(configurations, q, valid, status, position_errors, orientation_error
 
 
 def solution_records(solutions: IKSolutions) -> list[dict]:
-    """Turn the four solutions of one pose into :func:`records`."""
+    """Turn the eight solutions of one pose into :func:`records`."""
     return records(CONFIGURATIONS, solutions.q, solutions.valid,
                    [IKStatus(code).name for code in solutions.status],
                    solutions.position_error, solutions.orientation_error)

@@ -2,10 +2,18 @@
 # SPDX-License-Identifier: Apache-2.0
 """Shared fixtures: seeded random generators and the default arms."""
 
+import os
+
+from hypothesis import settings
 import numpy as np
 import pytest
 
 from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
+
+
+settings.register_profile('default', max_examples=1000, deadline=None)
+settings.register_profile('thorough', max_examples=20000, deadline=None)
+settings.load_profile(os.environ.get('HYPOTHESIS_PROFILE', 'default'))
 
 
 @pytest.fixture
@@ -26,7 +34,6 @@ def arm3():
 @pytest.fixture(scope='session')
 def ros_domain():
     """Give this test run a ROS domain of its own, with discovery kept to this host."""
-    import os
     domain = 20 + os.getpid() % 80
     os.environ.update(ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
     return domain

@@ -31,14 +31,17 @@ def test_fk_json_matches_the_dh_product():
                                atol=1e-15)
 
 
-def test_ik_from_a_pose_returns_the_original_among_four():
+def test_ik_from_a_pose_returns_the_original_among_eight():
     pose = run_json('fk', '--joints-deg', '10', '45', '-60', '-30', '45', '30')
     result = run_json('ik', '--position', *map(str, pose['position_m']),
                       '--quaternion', *map(repr, pose['quaternion_xyzw']),
                       '--seed-deg', '9', '44', '-59', '-30', '45', '30')
-    assert [s['configuration'] for s in result['solutions']] == [
+    assert [s['configuration'] for s in result['solutions']][:4] == [
         'front_elbow_up', 'front_elbow_down', 'back_elbow_up', 'back_elbow_down']
-    assert all(s['valid'] and s['position_error_m'] < 1e-9 for s in result['solutions'])
+    assert [s['configuration'] for s in result['solutions']][4:] == [
+        'front_elbow_up_wrist_flipped', 'front_elbow_down_wrist_flipped',
+        'back_elbow_up_wrist_flipped', 'back_elbow_down_wrist_flipped']
+    assert all(s['valid'] and s['position_error_m'] < 1e-9 for s in result['solutions'][:4])
     assert result['nearest'] == 0
     np.testing.assert_allclose(result['solutions'][0]['q_rad'],
                                np.radians([10, 45, -60, -30, 45, 30]), atol=1e-9)
@@ -64,7 +67,19 @@ def test_experiment_reports_the_factor_four():
     result = run_json('experiment')
     slow, fast = result['joint2_torque_peaks']
     assert fast['peaks']['coriolis'] / slow['peaks']['coriolis'] == pytest.approx(4, rel=1e-9)
-    assert all(s['valid'] for s in result['table1']['solutions'])
+    assert all(s['valid'] for s in result['table1']['solutions'][:4])
+
+
+@pytest.mark.parametrize('joints_deg, status', [
+    (('10', '45', '-60', '-30', '-45', '30'), 'OK'),  # only the wrist-flipped family reaches it
+    (('0', '0', '0', '0', '0', '0'), 'WRIST_SINGULAR'),  # home: straight wrist, stretched elbow
+    (('30', '20', '0', '-50', '60', '10'), 'ELBOW_SINGULAR'),
+])
+def test_reachable_poses_are_solved_by_default(joints_deg, status):
+    result = run_json('ik', '--joints-deg', *joints_deg)
+    valid = [s for s in result['solutions'] if s['valid']]
+    assert valid and max(s['position_error_m'] for s in valid) < 1e-9
+    assert status in {s['status'] for s in valid}
 
 
 @pytest.mark.parametrize('args, status, message', [

@@ -9,7 +9,8 @@ from robot_kinematics.core import ik6
 from robot_kinematics.core.angles import wrap_to_pi
 from robot_kinematics.core.backend import ARRAY, SCALAR
 from robot_kinematics.core.dh import forward_kinematics
-from robot_kinematics.core.ik6 import CONFIGURATIONS, IKStatus, rank_by_seed, solve_ik
+from robot_kinematics.core.ik6 import CONFIGURATIONS, IKStatus, PAPER_CONFIGURATIONS
+from robot_kinematics.core.ik6 import rank_by_seed, solve_ik
 from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.rotations import pose_matrices
 
@@ -21,26 +22,29 @@ def angle_gap(q, q_ref):
 def test_valid_solutions_reproduce_the_pose_and_contain_the_original(rng, arm6):
     q = rng.uniform(-np.pi, np.pi, (5000, 6))
     poses = forward_kinematics(arm6.chain, q)
-    paper_family, flipped = solve_ik(arm6, poses), solve_ik(arm6, poses, wrist_flip=True)
-    for solutions in (paper_family, flipped):
-        assert np.isfinite(solutions.q).all()
-        fk = forward_kinematics(arm6.chain, solutions.q[solutions.valid])
-        goal = np.broadcast_to(poses[:, None], solutions.q.shape[:2] + (4, 4))[solutions.valid]
-        np.testing.assert_allclose(fk[:, :3, 3], goal[:, :3, 3], rtol=0, atol=1e-9)
-        np.testing.assert_allclose(fk[:, :3, :3], goal[:, :3, :3], rtol=0, atol=1e-9)
-        assert solutions.position_error[solutions.valid].max() < 1e-9
-        assert solutions.orientation_error[solutions.valid].max() < 1e-9
+    solutions = solve_ik(arm6, poses)
+    assert np.isfinite(solutions.q).all()
+    assert solutions.valid.any(axis=1).all()  # every pose reached, by one family or both
+    fk = forward_kinematics(arm6.chain, solutions.q[solutions.valid])
+    goal = np.broadcast_to(poses[:, None], solutions.q.shape[:2] + (4, 4))[solutions.valid]
+    np.testing.assert_allclose(fk[:, :3, 3], goal[:, :3, 3], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(fk[:, :3, :3], goal[:, :3, :3], rtol=0, atol=1e-9)
+    assert solutions.position_error[solutions.valid].max() < 1e-9
+    assert solutions.orientation_error[solutions.valid].max() < 1e-9
     # The paper's family holds configurations with sin(theta5) > 0, the flipped one the rest.
     in_paper_family = np.sin(q[:, 4]) > 0
-    gap = np.where(in_paper_family, angle_gap(paper_family.q, q[:, None]).min(axis=1),
-                   angle_gap(flipped.q, q[:, None]).min(axis=1))
-    assert gap.max() < 1e-8
+    paper_gap = angle_gap(solutions.q[:, :4], q[:, None]).min(axis=1)
+    flipped_gap = angle_gap(solutions.q[:, 4:], q[:, None]).min(axis=1)
+    assert np.where(in_paper_family, paper_gap, flipped_gap).max() < 1e-8
+    # Only the paper's family: about one reachable pose in eight has no valid solution.
+    paper_only = solutions.valid[:, :4].any(axis=1)
+    assert 0.05 < 1 - paper_only.mean() < 0.2
 
 
 def test_the_residuals_measure_how_far_a_solution_misses(arm6):
     """Solutions of one pose, measured against a goal 1 mm higher and turned 1 mrad about z."""
     pose = forward_kinematics(arm6.chain, np.radians([10, 45, -60, -30, 45, 30]))
-    q = solve_ik(arm6, pose).q
+    q = solve_ik(arm6, pose).q[:4]  # the paper's four, which reach the pose
     c, s = np.cos(1e-3), np.sin(1e-3)
     goal = pose @ np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
     goal[2, 3] += 1e-3
@@ -67,9 +71,10 @@ def test_table1_angle_relations():
         [-170, 135, 60, 30, 135, -150],  # the paper prints theta5 -225, theta6 210 (unwrapped)
         [-170, -165, -60, 90, 135, -150],
     ])
-    np.testing.assert_allclose(np.degrees(solutions.q), expected_deg, atol=1e-10)
-    assert solutions.valid.all()
-    assert CONFIGURATIONS[0] == 'front_elbow_up'
+    np.testing.assert_allclose(np.degrees(solutions.q[:4]), expected_deg, atol=1e-10)
+    assert solutions.valid[:4].all()
+    assert CONFIGURATIONS[:4] == PAPER_CONFIGURATIONS
+    assert PAPER_CONFIGURATIONS[0] == 'front_elbow_up'
     # The printed result 4 does not reproduce the pose: theta2 + theta3 + theta4 is wrong.
     printed_result4 = np.radians([-170, -135, -60, 90, -225, 210])
     printed_pose = forward_kinematics(arm.chain, printed_result4)
@@ -86,18 +91,19 @@ def test_raw_branch_values_differ_from_wrapped_by_whole_turns(rng, arm6):
     np.testing.assert_array_equal(raw.status, wrapped.status)
 
 
-def test_wrist_singularity_is_flagged_not_nan(arm6):
+def test_wrist_singularity_is_flagged_and_valid(arm6):
     q = np.radians([20.0, 30.0, -40.0, 10.0, 0.0, 25.0])  # theta5 = 0: a normal to the arm plane
     pose = forward_kinematics(arm6.chain, q)
     solutions = solve_ik(arm6, pose)
     assert np.isfinite(solutions.q).all()
     assert (solutions.status == IKStatus.WRIST_SINGULAR).all()
+    assert solutions.valid.all()
     assert solutions.position_error.max() < 1e-12
     assert solutions.orientation_error.max() < 1e-12
     np.testing.assert_array_equal(solve_ik(arm6, pose).q, solutions.q)  # deterministic
 
 
-def test_shoulder_singularity_is_flagged_not_nan(arm6):
+def test_shoulder_singularity_is_flagged_and_valid(arm6):
     # Approach a = (sin 0.4, 0, cos 0.4) (0.4 rad about y); wrist point P5 = (0, 0, 0.6).
     approach = np.array([np.sin(0.4), 0.0, np.cos(0.4)])
     pose = pose_matrices([0.0, 0.0, 0.6] + arm6.le * approach,
@@ -105,6 +111,7 @@ def test_shoulder_singularity_is_flagged_not_nan(arm6):
     solutions = solve_ik(arm6, pose)
     assert np.isfinite(solutions.q).all()
     assert (solutions.status == IKStatus.SHOULDER_SINGULAR).all()
+    assert solutions.valid.all()
     assert solutions.position_error.max() < 1e-12
     assert solutions.orientation_error.max() < 1e-12
 
@@ -112,9 +119,10 @@ def test_shoulder_singularity_is_flagged_not_nan(arm6):
 def test_stretched_elbow_is_flagged_and_both_branches_merge(arm6):
     q = np.radians([30.0, 20.0, 0.0, -50.0, 60.0, 10.0])
     solutions = solve_ik(arm6, forward_kinematics(arm6.chain, q))
-    assert (solutions.status == IKStatus.ELBOW_SINGULAR).all()
+    assert (solutions.status[:4] == IKStatus.ELBOW_SINGULAR).all()
+    assert solutions.valid[:4].all()
     np.testing.assert_allclose(solutions.q[0], solutions.q[1], atol=1e-6)
-    assert solutions.position_error.max() < 1e-9
+    assert solutions.position_error[:4].max() < 1e-9
 
 
 def test_out_of_reach_gets_the_nearest_stretch_and_its_error(arm6):
@@ -146,13 +154,44 @@ def test_joint_limits_mark_solutions_outside_them(rng):
     limited = SixLinkArm(lower=(-np.pi / 2,) + (-np.pi,) * 5, upper=(np.pi / 2,) + (np.pi,) * 5)
     q = np.radians([10.0, 45.0, -60.0, -30.0, 45.0, 30.0])
     solutions = solve_ik(limited, forward_kinematics(limited.chain, q))
-    assert solutions.valid.tolist() == [True, True, False, False]
-    assert (solutions.status[2:] == IKStatus.JOINT_LIMIT).all()
+    assert solutions.valid[:4].tolist() == [True, True, False, False]
+    assert (solutions.status[2:4] == IKStatus.JOINT_LIMIT).all()
+
+
+def test_joint_limits_hold_modulo_a_turn_and_the_equivalent_nearest_the_seed_is_returned(rng):
+    """Joint 1 in [0, 6] rad: theta1 = -0.5 rad is reached as 5.783 rad."""
+    limited = SixLinkArm(lower=(0.0,) + (-np.inf,) * 5, upper=(6.0,) + (np.inf,) * 5)
+    q = np.array([-0.5, 0.8, -1.0, -0.5, 0.7, 0.5])
+    pose = forward_kinematics(limited.chain, q)
+    for wrap in (True, False):
+        solutions = solve_ik(limited, pose, wrap=wrap)
+        assert solutions.valid[:4].all()  # the flipped family is out of reach
+        assert (solutions.status != IKStatus.JOINT_LIMIT).all()
+        assert ((solutions.q[:, 0] >= 0.0) & (solutions.q[:, 0] <= 6.0)).all()
+        assert angle_gap(solutions.q, q).min() < 1e-12
+        np.testing.assert_allclose(solutions.q[0, 0], q[0] + 2 * np.pi, rtol=0, atol=1e-12)
+    # Joint 6 in [-10, 10] rad: three equivalents; the one nearest the seed is returned.
+    wide = SixLinkArm(lower=(-np.inf,) * 5 + (-10.0,), upper=(np.inf,) * 5 + (10.0,))
+    for seed_theta6 in (-8.0, -1.0, 7.0):
+        seed = np.append(q[:5], seed_theta6)
+        nearest = solve_ik(wide, pose, seed=seed).q[0, 5]
+        assert abs(nearest - seed_theta6) <= np.pi
+        np.testing.assert_allclose(wrap_to_pi(nearest - q[5]), 0.0, atol=1e-12)
+    # A window narrower than a turn that misses the angle: beyond the limits.
+    narrow = SixLinkArm(lower=(1.0,) + (-np.inf,) * 5, upper=(2.0,) + (np.inf,) * 5)
+    solutions = solve_ik(narrow, pose)
+    assert (solutions.status[:2] == IKStatus.JOINT_LIMIT).all()
+    # Random configurations within random limits are always found again.
+    lower = rng.uniform(-7.0, 0.0, 6)
+    random_limits = SixLinkArm(lower=tuple(lower), upper=tuple(lower + rng.uniform(0.5, 8.0, 6)))
+    q = rng.uniform(random_limits.lower, random_limits.upper, (2000, 6))
+    solutions = solve_ik(random_limits, forward_kinematics(random_limits.chain, q), wrap=False)
+    gap = np.where(solutions.valid, np.abs(solutions.q - q[:, None]).max(axis=-1), np.inf)
+    assert gap.min(axis=1).max() < 1e-8
 
 
 def test_rank_by_seed_puts_the_nearest_valid_solution_first(rng, arm6):
     q = rng.uniform(-np.pi, np.pi, (300, 6))
-    q[:, 4] = np.abs(q[:, 4])  # the paper's family
     solutions = solve_ik(arm6, forward_kinematics(arm6.chain, q))
     order = rank_by_seed(solutions, q + rng.normal(0, 1e-3, q.shape))
     nearest = np.take_along_axis(solutions.q, order[:, :1, None], axis=1)[:, 0]
@@ -175,8 +214,8 @@ def test_bad_poses_are_rejected_with_a_reason(arm6, bad, message):
 def test_batches_keep_their_leading_shape(rng, arm6):
     poses = forward_kinematics(arm6.chain, rng.uniform(-np.pi, np.pi, (2, 5, 6)))
     solutions = solve_ik(arm6, poses)
-    assert solutions.q.shape == (2, 5, 4, 6)
-    assert solutions.status.shape == (2, 5, 4)
+    assert solutions.q.shape == (2, 5, 8, 6)
+    assert solutions.status.shape == (2, 5, 8)
     single = solve_ik(arm6, poses[1, 3])
     np.testing.assert_allclose(single.q, solutions.q[1, 3], rtol=0, atol=1e-13)
 
@@ -186,14 +225,15 @@ def test_single_pose_path_agrees_with_the_batch_path(rng, arm6):
     q = rng.uniform(-np.pi, np.pi, (300, 6))
     q[:3, 4] = 0.0  # wrist singular
     q[3:6, 2] = 0.0  # elbow stretched
+    q[9:12, 0:3] = [[0.3, 2 * np.pi / 3, -np.pi / 3]]  # wrist point on the base axis
     poses = forward_kinematics(arm6.chain, q)
     poses[6:9, :3, 3] *= 5.0  # out of reach
-    for flip in (False, True):
-        for wrap in (False, True):
-            together = solve_ik(arm6, poses, wrap=wrap, wrist_flip=flip)
-            for k, pose in enumerate(poses):
-                alone = solve_ik(arm6, pose, wrap=wrap, wrist_flip=flip)
-                np.testing.assert_array_equal(alone.status, together.status[k])
-                np.testing.assert_allclose(alone.q, together.q[k], rtol=0, atol=1e-12)
-                np.testing.assert_allclose(alone.position_error, together.position_error[k],
-                                           rtol=0, atol=1e-12)
+    for wrap in (False, True):
+        together = solve_ik(arm6, poses, wrap=wrap)
+        for k, pose in enumerate(poses):
+            alone = solve_ik(arm6, pose, wrap=wrap)
+            np.testing.assert_array_equal(alone.status, together.status[k])
+            # Raw angles may differ by a turn where an angle is +-pi up to rounding.
+            np.testing.assert_allclose(wrap_to_pi(alone.q - together.q[k]), 0.0, atol=1e-12)
+            np.testing.assert_allclose(alone.position_error, together.position_error[k],
+                                       rtol=0, atol=1e-12)

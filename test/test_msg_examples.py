@@ -46,6 +46,8 @@ def nodes(launch):
     ('solve_ik_wrong_frame.yaml', 'FRAME_TRANSFORM_FAILURE'),
     ('solve_ik_unreachable.yaml', 'NO_IK_SOLUTION'),
     ('solve_ik_bad_quaternion.yaml', 'INVALID_GOAL_CONSTRAINTS'),
+    ('solve_ik_wrist_flipped.yaml', 'SUCCESS'),
+    ('solve_ik_home.yaml', 'SUCCESS'),
 ])
 def test_solve_ik_examples(client_node, nodes, name, code):
     request = message_from(SolveIK.Request, yaml.safe_load((EXAMPLES / name).read_text()))
@@ -54,6 +56,11 @@ def test_solve_ik_examples(client_node, nodes, name, code):
     assert response.error_code == getattr(SolveIK.Response, code), response.message
     if 'seeded' in name:
         assert response.configurations[response.nearest] == 'back_elbow_up'
+    if 'flipped' in name:
+        assert list(response.valid) == [False] * 4 + [True] * 4
+    if 'home' in name:
+        assert all(response.valid) and set(response.status) == {'WRIST_SINGULAR'}
+        assert max(response.position_errors) < 1e-9
 
 
 @pytest.mark.parametrize('name, words', [

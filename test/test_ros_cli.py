@@ -32,13 +32,13 @@ def all_in_one(ros_domain):
     processes.stop(process)
 
 
-def test_ros_solve_prints_the_four_solutions(all_in_one):
+def test_ros_solve_prints_the_eight_solutions(all_in_one):
     done = run('ros', 'solve', '--position', '0.518502', '0.163227', '0.341361',
                '--quaternion', '-0.60954', '0.615192', '0.17101', '0.469846', '--json',
                '--timeout', '30', env=all_in_one)
     assert done.returncode == 0, done.stderr
     result = json.loads(done.stdout)
-    assert result['success'] and len(result['solutions']) == 4
+    assert result['success'] and len(result['solutions']) == 8
     # The rounded quaternion still gives Table 1's angles to the rounding.
     np.testing.assert_allclose(np.degrees(result['solutions'][0]['q_rad']),
                                [10, 45, -60, -30, 45, 30], atol=1e-3)

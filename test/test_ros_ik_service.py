@@ -36,7 +36,7 @@ def solve(client_node, service_process):
     return call
 
 
-def test_table1_pose_gets_the_four_solutions_of_the_core(solve):
+def test_table1_pose_gets_the_eight_solutions_of_the_core(solve):
     response = solve()
     assert response.success and response.error_code == SolveIK.Response.SUCCESS
     assert list(response.configurations) == list(CONFIGURATIONS)
@@ -44,9 +44,10 @@ def test_table1_pose_gets_the_four_solutions_of_the_core(solve):
     q = np.array([s.position for s in response.solutions])
     np.testing.assert_allclose(q, expected.q, rtol=0, atol=1e-12)
     np.testing.assert_allclose(q[0], np.radians(paper.TABLE1_Q_DEG), atol=1e-9)
-    assert list(response.valid) == [True] * 4
-    assert list(response.status) == ['OK'] * 4
-    assert max(response.position_errors) < 1e-9 and max(response.orientation_errors) < 1e-9
+    assert list(response.valid) == [True] * 4 + [False] * 4
+    assert list(response.status) == ['OK'] * 4 + ['OUT_OF_REACH'] * 4
+    assert max(response.position_errors[:4]) < 1e-9
+    assert max(response.orientation_errors[:4]) < 1e-9
     assert all(list(s.name) == [f'joint_{i}' for i in range(1, 7)] for s in response.solutions)
     assert response.nearest == -1
 
@@ -78,13 +79,26 @@ def test_bad_requests_get_a_clear_answer_and_the_node_stays_up(solve, service_pr
     assert solve().success  # still answering
 
 
-def test_singular_pose_is_flagged(solve):
-    q = np.radians([20.0, 30.0, -40.0, 10.0, 0.0, 25.0])  # wrist singular
+@pytest.mark.parametrize('q, status', [
+    (np.radians([20.0, 30.0, -40.0, 10.0, 0.0, 25.0]), 'WRIST_SINGULAR'),
+    (np.zeros(6), 'WRIST_SINGULAR'),  # home: straight wrist and stretched elbow
+    (np.array([1.494379, 2 * np.pi / 3, -np.pi / 3, np.pi / 6, 0.204172, -1.302374]),
+     'SHOULDER_SINGULAR'),  # the wrist point on the base axis
+    (np.radians([10.0, 45.0, -60.0, -30.0, -45.0, 30.0]), 'OK'),  # the wrist-flipped family
+])
+def test_every_reachable_pose_succeeds_and_singular_ones_are_flagged(solve, q, status):
     pose = forward_kinematics(SixLinkArm().chain, q)
     response = solve(position=pose[:3, 3], quaternion=quaternions_from_matrices(pose[:3, :3]))
-    assert not response.success and response.error_code == SolveIK.Response.NO_IK_SOLUTION
-    assert list(response.status) == ['WRIST_SINGULAR'] * 4
-    assert max(response.position_errors) < 1e-9  # the representative still reaches the pose
+    assert response.success and response.error_code == SolveIK.Response.SUCCESS
+    valid = np.array(response.valid)
+    assert status in np.array(response.status)[valid]
+    # Every valid solution, singular representatives too, reaches the pose (through the
+    # message's quaternion, rounded to double precision).
+    assert max(np.array(response.position_errors)[valid]) < 1e-9
+    reached = forward_kinematics(SixLinkArm().chain,
+                                 np.array([s.position for s in response.solutions])[valid])
+    np.testing.assert_allclose(reached[:, :3, 3], np.broadcast_to(pose[:3, 3], (valid.sum(), 3)),
+                               rtol=0, atol=1e-9)
 
 
 def test_invalid_parameters_are_rejected_and_valid_ones_applied(client_node, solve):
@@ -97,6 +111,28 @@ def test_invalid_parameters_are_rejected_and_valid_ones_applied(client_node, sol
                                           'upper_limits': [math.pi / 2] + [math.pi] * 5})
     assert all(result.successful for result in accepted)
     try:
-        assert list(solve().status) == ['OK', 'OK', 'JOINT_LIMIT', 'JOINT_LIMIT']
+        assert list(solve().status)[:4] == ['OK', 'OK', 'JOINT_LIMIT', 'JOINT_LIMIT']
+    finally:
+        ros_client.set_parameters(client_node, 'ik_service_node', {'joint_limits_enabled': False})
+
+
+def test_joint_limits_hold_modulo_a_turn_nearest_the_seed(client_node, solve):
+    """Joint 1 in [0, 6] rad: theta1 = -0.5 rad is answered as 5.783 rad, not refused."""
+    q = np.array([-0.5, 0.8, -1.0, -0.5, 0.7, 0.5])
+    pose = forward_kinematics(SixLinkArm().chain, q)
+    accepted = ros_client.set_parameters(client_node, 'ik_service_node', {
+        'joint_limits_enabled': True, 'lower_limits': [0.0] + [-10.0] * 5,
+        'upper_limits': [6.0] + [10.0] * 5})
+    assert all(result.successful for result in accepted)
+    try:
+        for seed_theta6, expected_theta6 in ((0.0, 0.5), (6.0, 0.5 + 2 * np.pi),
+                                             (-6.0, 0.5 - 2 * np.pi)):
+            response = solve(position=pose[:3, 3],
+                             quaternion=quaternions_from_matrices(pose[:3, :3]),
+                             seed=np.append(q[:5], seed_theta6))
+            assert response.success, response.message
+            nearest = np.array(response.solutions[response.nearest].position)
+            np.testing.assert_allclose(nearest, np.r_[q[0] + 2 * np.pi, q[1:5], expected_theta6],
+                                       rtol=0, atol=1e-9)
     finally:
         ros_client.set_parameters(client_node, 'ik_service_node', {'joint_limits_enabled': False})

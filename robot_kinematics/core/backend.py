@@ -6,7 +6,8 @@ Elementwise maths for one sample (Python floats) or a batch (1-D NumPy arrays).
 The kinematics formulas are written once, over *columns* that are either
 floats or arrays of one shape, with ``+ - * /``, comparisons, ``& |`` and
 the functions of a namespace ``xp`` (``cos_sin`` of one column,
-``cos_sin_many`` of a sequence of them): :data:`SCALAR` (the ``math`` module:
+``cos_sin_many`` of a sequence of them; ``any``, ``take`` and ``put`` to redo
+a step on the few samples that need it): :data:`SCALAR` (the ``math`` module:
 no per-call array overhead, for a single pose) or :data:`ARRAY` (NumPy, for
 batches). This is the array-API pattern of passing the namespace explicitly.
 """
@@ -44,15 +45,34 @@ def _scalar_cos_sin_many(angles) -> tuple[list[float], list[float]]:
     return [math.cos(angle) for angle in angles], [math.sin(angle) for angle in angles]
 
 
+def _array_take(columns, where):
+    """Select the entries of each column (or scalar) where ``where`` holds."""
+    return [column[where] if np.ndim(column) else np.full(np.count_nonzero(where), column)
+            for column in columns]
+
+
+def _array_put(columns, values, where):
+    """Copy ``columns`` with ``values`` written where ``where`` holds."""
+    result = []
+    for column, value in zip(columns, values):
+        column = np.array(np.broadcast_to(column, where.shape))
+        column[where] = value
+        result.append(column)
+    return result
+
+
 SCALAR = SimpleNamespace(
-    atan2=math.atan2, sqrt=math.sqrt, asin=math.asin, cos_sin=_scalar_cos_sin,
-    cos_sin_many=_scalar_cos_sin_many,
+    atan2=math.atan2, sqrt=math.sqrt, asin=math.asin, floor=math.floor, cos_sin=_scalar_cos_sin,
+    cos_sin_many=_scalar_cos_sin_many, any=bool, logical_not=lambda flag: not flag,
+    take=lambda columns, where: list(columns), put=lambda columns, values, where: list(values),
     where=lambda condition, if_true, if_false: if_true if condition else if_false,
     clip=lambda value, low, high: min(max(value, low), high), minimum=min, maximum=max)
 """Python floats through the ``math`` module."""
 
 ARRAY = SimpleNamespace(
-    atan2=np.arctan2, sqrt=np.sqrt, asin=np.arcsin, cos_sin=_array_cos_sin,
-    cos_sin_many=lambda columns: _array_cos_sin(np.asarray(columns)),
+    atan2=np.arctan2, sqrt=np.sqrt, asin=np.arcsin, floor=np.floor, cos_sin=_array_cos_sin,
+    cos_sin_many=lambda columns: _array_cos_sin(np.asarray(columns)), any=np.any,
+    logical_not=np.logical_not,
+    take=_array_take, put=_array_put,
     where=np.where, clip=np.clip, minimum=np.minimum, maximum=np.maximum)
 """1-D float64 arrays through NumPy."""

@@ -17,9 +17,9 @@ frame, columns ``[n o a p]``). The paper's geometric procedure:
 
 Taking ``u`` along the projection of ``a`` fixes ``sin theta5 >= 0``: this is
 the paper's family of four solutions. Its mirror with ``u -> -u`` (the wrist
-flipped, ``theta5 -> -theta5``) also reaches the pose; the paper does not count
-it and returns it only when asked (``wrist_flip=True``); README, "Where the
-paper is wrong".
+flipped, ``theta5 -> -theta5``) reaches the pose too, and for about one
+reachable pose in eight it is the only family that does (README, "Where the
+paper is wrong"), so every result holds all eight: the paper's four first.
 
 The back-facing solutions follow from the front ones by the arm's mirror
 symmetry about the base axis: ``(theta1 + pi, pi - theta2, -theta3,
@@ -38,14 +38,22 @@ from robot_kinematics.core.dh import compose
 from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.validation import batch, finite_array, first_bad, SampleError
 
-CONFIGURATIONS = ('front_elbow_up', 'front_elbow_down', 'back_elbow_up', 'back_elbow_down')
-"""Labels of the four solutions, in the order every result holds them.
+PAPER_CONFIGURATIONS = ('front_elbow_up', 'front_elbow_down', 'back_elbow_up',
+                        'back_elbow_down')
+"""The paper's four solutions (Table 1 order), ``sin theta5 >= 0``.
 
 ``front`` faces the wrist point (``theta1 = atan2(P5y, P5x)``), ``back`` faces
 away from it. ``elbow_up`` is ``theta3 <= 0`` facing front and its mirror
 ``theta3 >= 0`` facing back (the elbow above the shoulder-to-joint-4 line when
-joint 4 is in front of the base axis). This is the order of the paper's Table 1.
+joint 4 is in front of the base axis).
 """
+
+CONFIGURATIONS = PAPER_CONFIGURATIONS + tuple(
+    f'{label}_wrist_flipped' for label in PAPER_CONFIGURATIONS)
+"""Labels of the eight solutions, in the order every result holds them: the
+paper's four, then the same four with the wrist flipped (``sin theta5 <= 0``)."""
+
+N_SOLUTIONS = len(CONFIGURATIONS)
 
 BLOCK_SIZE = 2048
 """Poses solved per pass, so that the work arrays stay in the CPU cache."""
@@ -57,9 +65,26 @@ POSITION_BOUND = 1e6
 """Largest accepted tool coordinate, m: far beyond any reach, and it keeps every
 intermediate value finite."""
 
+TURN = 2.0 * np.pi
+
+NEAR_SINGULAR = 1e-6
+"""A solution out of reach with the wrist point closer than this to the base axis (m), or
+``|sin theta5|`` below it, is tried again with theta1 and the pitch of link 4 turned towards
+a reachable choice (:func:`_family`)."""
+
+LIMIT_TOLERANCE = 1e-7
+"""How far beyond a joint limit a solved angle may fall and still count as on it, rad:
+at the stretched elbow a solved angle is only accurate to about 1e-8 rad."""
+
 
 class IKStatus(IntEnum):
-    """Why a solution is or is not valid; higher values win when several apply."""
+    """
+    What holds for a solution; higher values win when several apply.
+
+    The singular codes are flags: such a solution still reproduces the pose and
+    is valid (one representative of a continuum). ``JOINT_LIMIT`` and
+    ``OUT_OF_REACH`` make it invalid.
+    """
 
     OK = 0
     ELBOW_SINGULAR = 1
@@ -72,18 +97,18 @@ class IKStatus(IntEnum):
 @dataclass(frozen=True)
 class IKSolutions:
     """
-    The four solutions for each pose.
+    The eight solutions for each pose.
 
     Attributes
     ----------
-    q : numpy.ndarray, shape (..., 4, 6)
+    q : numpy.ndarray, shape (..., 8, 6)
         Joint angles, rad, in the order of :data:`CONFIGURATIONS`.
-    status : numpy.ndarray of int8, shape (..., 4)
+    status : numpy.ndarray of int8, shape (..., 8)
         :class:`IKStatus` of each solution.
-    position_error : numpy.ndarray, shape (..., 4)
+    position_error : numpy.ndarray, shape (..., 8)
         Distance between the forward kinematics of ``q`` and the requested
         tool position, m.
-    orientation_error : numpy.ndarray, shape (..., 4)
+    orientation_error : numpy.ndarray, shape (..., 8)
         Angle of the rotation between the forward kinematics of ``q`` and the
         requested orientation, rad.
 
@@ -96,14 +121,14 @@ class IKSolutions:
 
     @property
     def valid(self) -> np.ndarray:
-        """Flag the solutions that are regular, within the limits and in reach."""
-        return self.status == IKStatus.OK
+        """Flag the solutions that reach the pose within the joint limits (singular or not)."""
+        return self.status < IKStatus.JOINT_LIMIT
 
 
 def solve_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = True,
-             wrist_flip: bool = False, tolerance: float = 1e-9) -> IKSolutions:
+             seed: npt.ArrayLike | None = None, tolerance: float = 1e-9) -> IKSolutions:
     """
-    Solve for all four closed-form solutions of one pose or a batch of poses.
+    Solve for all eight closed-form solutions of one pose or a batch of poses.
 
     Parameters
     ----------
@@ -113,20 +138,23 @@ def solve_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = True,
         Requested tool poses; the rotation must be orthonormal and right-handed.
     wrap : bool
         Wrap angles to (-pi, pi]; False keeps the raw branch values.
-    wrist_flip : bool
-        Return the four solutions with ``sin theta5 <= 0`` (``u -> -u``)
-        instead of the paper's four with ``sin theta5 >= 0``.
+    seed : array_like, shape (6,) or (..., 6), optional
+        Joint angles, rad: a limited joint takes the 2 pi-equivalent within its
+        limits nearest the seed (without one, nearest its returned angle).
     tolerance : float
         Singularity threshold: the wrist point closer than this to the base
-        axis (m), ``|sin theta5|`` below it, or ``1 - |cos theta3|`` below it.
+        axis (m), ``|sin theta5|`` below it, or joint 4 within half of it (m)
+        of the stretched or folded elbow's reach; more than half of it beyond
+        is out of reach. A valid solution reproduces the pose to within it
+        (m and rad).
 
     Returns
     -------
     IKSolutions
         Degenerate cases get a deterministic representative and a status, never
-        NaN: out of reach, the nearest stretched or folded elbow; shoulder
-        singular, theta1 along the approach vector's horizontal part; wrist
-        singular, link 4 pointing from the shoulder to the wrist point.
+        NaN: out of reach, the nearest stretched or folded elbow; where an
+        angle is free (shoulder or wrist singular), the choice that puts the
+        elbow nearest a right angle, which reaches the pose whenever any does.
 
     Raises
     ------
@@ -136,18 +164,24 @@ def solve_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = True,
 
     """
     pose = finite_array(T_base_tool, 'T_base_tool', (4, 4))
-    options = (wrap, wrist_flip, tolerance)
+    if seed is not None:
+        seed = finite_array(seed, 'seed', (6,))
     if pose.ndim == 2:
-        return _solve_one(arm, pose, *options)
-    pose, lead = batch(pose, 2)
-    _raise_for_first(np.abs(pose[:, :3, 3]).max(axis=1) > POSITION_BOUND, _too_far)
-    parts = [_solve_block(arm, pose[start:start + BLOCK_SIZE], *options)
-             for start in range(0, pose.shape[0], BLOCK_SIZE)]
-    q, status, position_error, orientation_error, not_rigid = (
-        np.concatenate(arrays) if len(parts) != 1 else arrays[0] for arrays in zip(*parts))
-    _raise_for_first(not_rigid, _not_a_transform)
-    return IKSolutions(q.reshape(lead + (4, 6)), status.reshape(lead + (4,)),
-                       position_error.reshape(lead + (4,)), orientation_error.reshape(lead + (4,)))
+        q, status, position_error, orientation_error = _solve_one(arm, pose, wrap, tolerance)
+    else:
+        pose, lead = batch(pose, 2)
+        _raise_for_first(np.abs(pose[:, :3, 3]).max(axis=1) > POSITION_BOUND, _too_far)
+        parts = [_solve_block(arm, pose[start:start + BLOCK_SIZE], wrap, tolerance)
+                 for start in range(0, pose.shape[0], BLOCK_SIZE)]
+        q, status, position_error, orientation_error, not_rigid = (
+            np.concatenate(arrays) if len(parts) != 1 else arrays[0] for arrays in zip(*parts))
+        _raise_for_first(not_rigid, _not_a_transform)
+        q, status = q.reshape(lead + (N_SOLUTIONS, 6)), status.reshape(lead + (N_SOLUTIONS,))
+        position_error = position_error.reshape(lead + (N_SOLUTIONS,))
+        orientation_error = orientation_error.reshape(lead + (N_SOLUTIONS,))
+    if arm.limited_joints:
+        _fit_limits(arm, q, status, seed)
+    return IKSolutions(q, status, position_error, orientation_error)
 
 
 def _raise_for_first(bad: np.ndarray, error) -> None:
@@ -165,7 +199,7 @@ def _too_far(index: int) -> SampleError:
     return SampleError(index, f'pose {index} has a coordinate beyond {POSITION_BOUND:g} m')
 
 
-def _solve_one(arm: SixLinkArm, pose: np.ndarray, wrap, wrist_flip, tolerance) -> IKSolutions:
+def _solve_one(arm: SixLinkArm, pose: np.ndarray, wrap, tolerance):
     """Solve one pose on Python floats: no per-call array overhead."""
     entries = pose.ravel().tolist()
     columns = [entries[i::4][:3] for i in range(4)] + [entries[12:]]
@@ -173,30 +207,27 @@ def _solve_one(arm: SixLinkArm, pose: np.ndarray, wrap, wrist_flip, tolerance) -
         raise _too_far(0)
     if _not_rigid(*columns):
         raise _not_a_transform(0)
-    solutions, pose_status = _four_solutions(arm, *columns[0:4:2], columns[3], wrist_flip,
-                                             tolerance, SCALAR)
+    solutions, status = _eight_solutions(arm, *columns[0:4:2], columns[3], tolerance, SCALAR)
     q = np.array(solutions)
     if wrap:
         q = wrap_to_pi(q)
-    rows = q.tolist()
-    residuals = np.array([_residuals(arm, row, columns[:4], SCALAR) for row in rows])
-    status = np.array([_status(arm, row, pose_status, SCALAR) for row in rows], dtype=np.int8)
-    return IKSolutions(q, status, residuals[:, 0], residuals[:, 1])
+    residuals = np.array([_residuals(arm, row, columns[:4], SCALAR) for row in q.tolist()])
+    return q, np.array(status, dtype=np.int8), residuals[:, 0], residuals[:, 1]
 
 
-def _solve_block(arm: SixLinkArm, pose: np.ndarray, wrap, wrist_flip, tolerance):
-    """Solve a block of poses on arrays; the four solutions stacked as (4, M) columns."""
+def _solve_block(arm: SixLinkArm, pose: np.ndarray, wrap, tolerance):
+    """Solve a block of poses on arrays; the eight solutions stacked as (8, M) columns."""
     entries = np.ascontiguousarray(pose.reshape(-1, 16).T)
     columns = [entries[i:12:4] for i in range(4)] + [entries[12:]]
     not_rigid = _not_rigid(*columns)
-    solutions, pose_status = _four_solutions(arm, *columns[0:4:2], columns[3], wrist_flip,
-                                             tolerance, ARRAY)
-    q = np.empty((6, 4, pose.shape[0]))
-    for k, solution in enumerate(solutions):
+    solutions, statuses = _eight_solutions(arm, *columns[0:4:2], columns[3], tolerance, ARRAY)
+    q = np.empty((6, N_SOLUTIONS, pose.shape[0]))
+    status = np.empty((N_SOLUTIONS, pose.shape[0]), dtype=np.int8)
+    for k, (solution, code) in enumerate(zip(solutions, statuses)):
         q[:, k] = solution
+        status[k] = code
     if wrap:
         q = wrap_to_pi(q)
-    status = np.broadcast_to(_status(arm, q, pose_status, ARRAY), q.shape[1:]).astype(np.int8)
     position_error, orientation_error = _residuals(arm, q, columns[:4], ARRAY)
     return (np.moveaxis(q, 0, -1).transpose(1, 0, 2), status.T, position_error.T,
             orientation_error.T, not_rigid)
@@ -219,43 +250,119 @@ def _not_rigid(n, o, a, p, bottom):
     return bad
 
 
-def _four_solutions(arm: SixLinkArm, n, a, p, wrist_flip: bool, tolerance: float, xp):
+def _eight_solutions(arm: SixLinkArm, n, a, p, tolerance: float, xp):
     """
-    Follow the paper's procedure on columns of ``n``, ``a``, ``p``.
+    Follow the paper's procedure on columns of ``n``, ``a``, ``p``, for both wrist families.
 
-    Returns the four solutions in :data:`CONFIGURATIONS` order, each a list of
-    six angle columns, and the :class:`IKStatus` code the pose gives all four.
+    Returns the eight solutions in :data:`CONFIGURATIONS` order, each a list of
+    six angle columns, and the :class:`IKStatus` code of each.
     """
-    (nx, ny, nz), (ax, ay, az), (px, py, pz) = n, a, p
-    wrist_x, wrist_y, wrist_z = px - arm.le * ax, py - arm.le * ay, pz - arm.le * az
+    solutions, statuses = [], []
+    for flip in (1.0, -1.0):
+        front_up, front_down, status = _family(arm, n, a, p, flip, tolerance, xp)
+        solutions += [front_up, front_down, _mirrored(front_up), _mirrored(front_down)]
+        statuses += [status] * 4
+    return solutions, statuses
 
-    shoulder_singular = wrist_x * wrist_x + wrist_y * wrist_y < tolerance * tolerance
-    theta1 = xp.where(shoulder_singular, xp.atan2(ay, ax), xp.atan2(wrist_y, wrist_x))
+
+def _family(arm: SixLinkArm, n, a, p, flip: float, tolerance: float, xp):
+    """
+    Solve the two front-facing solutions of one wrist family (``u = flip * projection``).
+
+    Where the paper's procedure leaves an angle free (theta1 on the base axis,
+    the pitch of link 4 at the wrist singularity), it is chosen so that the
+    elbow is as near a right angle as the pose allows: the chain then reaches
+    the pose whenever any choice does. Near those sets (:data:`NEAR_SINGULAR`)
+    the angles are ill-conditioned, so a solution out of reach is tried again
+    with theta1 and the pitch each turned towards that choice, as far as costs
+    a quarter of ``tolerance`` in the pose (:func:`_in_arm_plane`).
+    """
+    (ax, ay, az), (px, py, pz) = a, p
+    wrist = (px - arm.le * ax, py - arm.le * ay, pz - arm.le * az - arm.l1)
+    radius = xp.sqrt(wrist[0] * wrist[0] + wrist[1] * wrist[1])
+    direct = xp.atan2(wrist[1], wrist[0])
+    on_axis = radius < tolerance
+    theta1 = xp.where(on_axis, _shoulder_yaw(arm, a, wrist[2], direct, np.pi, flip, tolerance,
+                                             xp), direct)
+    up, down, flags = _in_arm_plane(arm, n, a, wrist, theta1, flip, tolerance, 0.0, xp)
+    out_of_reach, wrist_singular, elbow_singular, near_wrist = flags
+    retry = out_of_reach & ((radius < NEAR_SINGULAR) | near_wrist)
+    if xp.any(retry):
+        inputs = xp.take((*n, *a, *wrist, direct, radius, on_axis), retry)
+        n_, a_, wrist_, direct_, radius_, on_axis_ = (inputs[0:3], inputs[3:6], inputs[6:9],
+                                                      *inputs[9:])
+        window = xp.where(on_axis_, np.pi, xp.asin(xp.minimum(
+            0.25 * tolerance / xp.maximum(radius_, tolerance), 1.0)))
+        turned = _shoulder_yaw(arm, a_, wrist_[2], direct_, window, flip, tolerance, xp)
+        again = _in_arm_plane(arm, n_, a_, wrist_, turned, flip, tolerance, 0.25 * tolerance, xp)
+        up, down = xp.put(up, again[0], retry), xp.put(down, again[1], retry)
+        reached = xp.logical_not(again[2][0])
+        flags = xp.put(flags, [again[2][0], again[2][1] | (reached & again[2][3]), again[2][2],
+                               again[2][3]], retry)
+        out_of_reach, wrist_singular, elbow_singular, near_wrist = flags
+        on_axis = on_axis | xp.put([on_axis], [reached & (radius_ < NEAR_SINGULAR)], retry)[0]
+    # Codes are ordered by precedence, so the status is the largest that applies.
+    status = IKStatus.OK
+    for code, applies in ((IKStatus.OUT_OF_REACH, out_of_reach),
+                          (IKStatus.SHOULDER_SINGULAR, on_axis),
+                          (IKStatus.WRIST_SINGULAR, wrist_singular),
+                          (IKStatus.ELBOW_SINGULAR, elbow_singular)):
+        status = xp.maximum(status, code * applies)
+    return up, down, status
+
+
+def _in_arm_plane(arm: SixLinkArm, n, a, wrist, theta1, flip: float, tolerance: float,
+                  slack: float, xp):
+    """
+    Solve steps 3-7 in the arm plane of ``theta1``: both elbows of one wrist family.
+
+    ``wrist`` holds the wrist point's x, y and its height above the shoulder,
+    m. The pitch of link 4 is the paper's (along ``flip`` times the projection
+    of ``a``), turned towards :func:`_free_pitch` by as much as misses the
+    approach by ``slack`` (rad): all the way at the wrist singularity
+    (``|sin theta5| < tolerance``). Returns the two solutions (lists of six
+    angle columns) and the flags ``(out_of_reach, wrist_singular,
+    elbow_singular, near_wrist)``.
+    """
+    (nx, ny, nz), (ax, ay, az), (wrist_x, wrist_y, wrist_h) = n, a, wrist
     c1, s1 = xp.cos_sin(theta1)
     # Arm-plane coordinates: r along x1 (horizontal, facing front), h up from
     # the shoulder, and the component along the plane's normal z1 = (s1, -c1, 0).
-    wrist_r, wrist_h = wrist_x * c1 + wrist_y * s1, wrist_z - arm.l1
+    wrist_r = wrist_x * c1 + wrist_y * s1
     a_r, a_n = ax * c1 + ay * s1, ax * s1 - ay * c1
     n_r, n_n = nx * c1 + ny * s1, nx * s1 - ny * c1
-    sin5 = xp.sqrt(a_r * a_r + az * az)
-    wrist_singular = sin5 < tolerance
-    psi = xp.where(wrist_singular, xp.atan2(wrist_h, wrist_r), xp.atan2(az, a_r))
-    if wrist_flip:
-        psi, sin5 = xp.where(wrist_singular, psi, psi + np.pi), -sin5
+    in_plane = xp.sqrt(a_r * a_r + az * az)  # |sin theta5|
+    wrist_singular = in_plane < tolerance
+    paper_pitch = xp.atan2(flip * az, flip * a_r)
+    toward, free_pitch = _free_pitch(arm, wrist_r, wrist_h, paper_pitch, flip, xp)
+    window = xp.asin(xp.minimum(slack / xp.maximum(in_plane, tolerance), 1.0))
+    psi = xp.where(wrist_singular, free_pitch, paper_pitch + xp.clip(toward, -window, window))
     cos_psi, sin_psi = xp.cos_sin(psi)
 
     joint4_r, joint4_h = wrist_r - arm.l4 * cos_psi, wrist_h - arm.l4 * sin_psi
-    cos3 = ((joint4_r * joint4_r + joint4_h * joint4_h - (arm.l2 ** 2 + arm.l3 ** 2))
-            / (2.0 * arm.l2 * arm.l3))
-    out_of_reach = abs(cos3) > 1.0 + tolerance
-    elbow_singular = 1.0 - abs(cos3) < tolerance
-    cos3 = xp.clip(cos3, -1.0, 1.0)
-    sin3 = xp.sqrt((1.0 - cos3) * (1.0 + cos3))
+    joint4_sq = joint4_r * joint4_r + joint4_h * joint4_h
+    # Out of reach by more than half the tolerance (m), what the clipped elbow then misses by
+    # (a turned theta1 may add the other half); within it the elbow is stretched or folded
+    # exactly (theta3 = 0 or pi), which keeps theta3 on a joint limit there: its square-root
+    # conditioning would put it up to 1e-6 rad off.
+    joint4_distance = xp.sqrt(joint4_sq)
+    beyond, within = joint4_distance - (arm.l2 + arm.l3), abs(arm.l2 - arm.l3) - joint4_distance
+    out_of_reach = (beyond > 0.5 * tolerance) | (within > 0.5 * tolerance)
+    stretched, folded = abs(beyond) <= 0.5 * tolerance, abs(within) <= 0.5 * tolerance
+    elbow_singular = stretched | folded
+    # 1 -+ cos(theta3) by the law of cosines, each without cancellation near its zero.
+    two_l2_l3 = 2.0 * arm.l2 * arm.l3
+    one_minus_cos3 = xp.where(stretched, 0.0, xp.where(folded, 2.0, xp.clip(
+        ((arm.l2 + arm.l3) ** 2 - joint4_sq) / two_l2_l3, 0.0, 2.0)))
+    one_plus_cos3 = xp.where(folded, 0.0, xp.where(stretched, 2.0, xp.clip(
+        (joint4_sq - (arm.l2 - arm.l3) ** 2) / two_l2_l3, 0.0, 2.0)))
+    cos3 = xp.where(one_plus_cos3 < one_minus_cos3, one_plus_cos3 - 1.0, 1.0 - one_minus_cos3)
+    sin3 = xp.sqrt(one_minus_cos3 * one_plus_cos3)
     theta3 = xp.atan2(sin3, cos3)
-    beta = xp.atan2(arm.l3 * sin3, arm.l2 + arm.l3 * cos3)
+    beta = xp.atan2(arm.l3 * sin3, (arm.l2 - arm.l3) + arm.l3 * one_plus_cos3)
     gamma = xp.atan2(joint4_h, joint4_r)
 
-    cos5 = -a_n
+    cos5, sin5 = -a_n, a_r * cos_psi + az * sin_psi
     theta5 = xp.atan2(sin5, cos5)
     # x5 = c5 x4 + s5 z1 and y5 = x4 x z1, with x4 = (cos_psi c1, cos_psi s1, sin_psi).
     theta6 = xp.atan2(sin_psi * n_r - cos_psi * nz,
@@ -263,14 +370,85 @@ def _four_solutions(arm: SixLinkArm, n, a, p, wrist_flip: bool, tolerance: float
 
     up = [theta1, gamma + beta, -theta3, psi - gamma - beta + theta3, theta5, theta6]
     down = [theta1, gamma - beta, theta3, psi - gamma + beta - theta3, theta5, theta6]
-    # Codes are ordered by precedence, so the status is the largest that applies.
-    pose_status = IKStatus.OK
-    for code, applies in ((IKStatus.OUT_OF_REACH, out_of_reach),
-                          (IKStatus.SHOULDER_SINGULAR, shoulder_singular),
-                          (IKStatus.WRIST_SINGULAR, wrist_singular),
-                          (IKStatus.ELBOW_SINGULAR, elbow_singular)):
-        pose_status = xp.maximum(pose_status, code * applies)
-    return [up, down, _mirrored(up), _mirrored(down)], pose_status
+    return up, down, [out_of_reach, wrist_singular, elbow_singular,
+                      in_plane < NEAR_SINGULAR]
+
+
+def _right_angle_target(arm: SixLinkArm) -> float:
+    """Squared shoulder-to-joint-4 distance at cos(theta3) = 0, m^2: mid-reach."""
+    return arm.l2 ** 2 + arm.l3 ** 2
+
+
+def _free_pitch(arm: SixLinkArm, wrist_r, wrist_h, around, flip: float, xp):
+    r"""
+    Pitch ``psi`` of link 4 that puts the elbow nearest a right angle.
+
+    Joint 4 sits at ``P4 = P5 - l4 (cos psi, sin psi)`` in the arm plane, so
+
+    .. math:: |P4|^2 = |P5|^2 + l_4^2 - 2 l_4 |P5| \cos(\psi - \psi_5)
+
+    with ``psi_5`` the direction of the wrist point from the shoulder; ``psi``
+    makes ``|P4|^2`` nearest ``l2^2 + l3^2``. Returns the signed turn from
+    ``around`` to the nearer of the two such pitches, and the pitch the wrist
+    family ``flip`` takes where it is free (the families take the two signs
+    of ``psi - psi_5``).
+    """
+    reach = xp.sqrt(wrist_r * wrist_r + wrist_h * wrist_h)
+    scale = 2.0 * arm.l4 * reach
+    wanted = reach * reach + arm.l4 ** 2 - _right_angle_target(arm)
+    cos_offset = xp.clip(wanted / xp.where(scale > 0.0, scale, 1.0), -1.0, 1.0)
+    offset = xp.where(scale > 0.0, xp.atan2(xp.sqrt(1.0 - cos_offset * cos_offset), cos_offset),
+                      0.0)
+    direction = xp.atan2(wrist_h, wrist_r)
+    plus = _turn_gap(direction + offset - around, xp)
+    minus = _turn_gap(direction - offset - around, xp)
+    return xp.where(abs(plus) <= abs(minus), plus, minus), direction + flip * offset
+
+
+def _turn_gap(angle, xp):
+    """``angle`` modulo 2 pi, in [-pi, pi)."""
+    return angle - TURN * xp.floor(angle / TURN + 0.5)
+
+
+def _shoulder_yaw(arm: SixLinkArm, a, wrist_h, around, window, flip: float, tolerance: float,
+                  xp):
+    r"""
+    Yaw ``theta1`` within ``window`` (rad) of ``around`` that puts the elbow nearest a right angle.
+
+    With the wrist point on the base axis, joint 4 sits at ``|P4|^2 = l4^2 + h^2 -
+    2 l4 h sin psi``, and the family's ``sin psi = flip a_z / sqrt(a_r^2 +
+    a_z^2)`` depends on ``theta1`` through ``a_r = |a_h| cos(theta1 -
+    atan2(a_y, a_x))``: it spans ``[flip a_z, sign(flip a_z)]``, and all of
+    [-1, 1] when ``a_z = 0`` (there the wrist becomes singular). ``sin psi`` is
+    chosen nearest the value that puts ``|P4|^2`` at ``l2^2 + l3^2``; of the
+    yaws that give it (``atan2(a_y, a_x) +- acos(|a_r| / |a_h|)``, modulo pi:
+    a half turn swaps front and back, which are both solved), the one nearest
+    ``around`` is taken, clipped to the window.
+    """
+    ax, ay, az = a
+    scale = 2.0 * arm.l4 * wrist_h
+    wanted = (arm.l4 ** 2 + wrist_h * wrist_h - _right_angle_target(arm)) / xp.where(
+        scale != 0.0, scale, 1.0)
+    family_az = flip * az
+    level = abs(family_az) < tolerance
+    side = xp.where(family_az < 0.0, -1.0, 1.0)
+    low = xp.where(level, -1.0, xp.minimum(family_az, side))
+    high = xp.where(level, 1.0, xp.maximum(family_az, side))
+    sin_psi = xp.where(scale != 0.0, xp.clip(wanted, low, high), family_az)
+    sin_psi_abs = xp.maximum(abs(sin_psi), tolerance)
+    a_r = abs(az) * xp.sqrt(xp.maximum(1.0 - sin_psi * sin_psi, 0.0)) / sin_psi_abs
+    a_h = xp.sqrt(ax * ax + ay * ay)
+    cos_offset = xp.clip(a_r / xp.maximum(a_h, tolerance), -1.0, 1.0)
+    offset = xp.atan2(xp.sqrt(1.0 - cos_offset * cos_offset), cos_offset)
+    heading = xp.atan2(ay, ax)
+    plus, minus = (_half_turn_gap(heading + sign * offset - around, xp) for sign in (1.0, -1.0))
+    gap = xp.where(abs(plus) <= abs(minus), plus, minus)
+    return around + xp.clip(gap, -window, window)
+
+
+def _half_turn_gap(angle, xp):
+    """``angle`` modulo pi, in [-pi/2, pi/2)."""
+    return angle - np.pi * xp.floor(angle / np.pi + 0.5)
 
 
 def _mirrored(q):
@@ -278,14 +456,33 @@ def _mirrored(q):
     return [q[0] + np.pi, np.pi - q[1], -q[2], -q[3], np.pi - q[4], q[5] + np.pi]
 
 
-def _status(arm: SixLinkArm, q, pose_status, xp):
-    """Return the :class:`IKStatus` of a solution (columns): the pose's, or JOINT_LIMIT."""
-    if not arm.limited_joints:
-        return pose_status
-    beyond_limits = False
+def _fit_limits(arm: SixLinkArm, q: np.ndarray, status: np.ndarray, seed) -> None:
+    r"""
+    Move each limited joint to a 2 pi-equivalent within its limits, in place.
+
+    A revolute joint's angle ``q`` is within ``[low, high]`` when some
+    ``q + 2 pi k`` is, up to :data:`LIMIT_TOLERANCE` (``epsilon``, the
+    rounding of a solved angle); ``k`` is the one nearest the seed (or ``q``
+    itself). The angle is returned as solved (not clipped, which would move the
+    tool by up to ``l epsilon``):
+
+    .. math:: k = \mathrm{clip}(\mathrm{round}((q_{ref} - q) / 2\pi),
+              \lceil (low - \epsilon - q) / 2\pi \rceil,
+              \lfloor (high + \epsilon - q) / 2\pi \rfloor)
+
+    Solutions with no such ``k`` for some joint get :attr:`IKStatus.JOINT_LIMIT`.
+    """
+    beyond_limits = np.zeros(status.shape, dtype=bool)
     for k, low, high in arm.limited_joints:
-        beyond_limits = beyond_limits | (q[k] < low) | (q[k] > high)
-    return xp.maximum(pose_status, IKStatus.JOINT_LIMIT * beyond_limits)
+        angle = q[..., k]
+        reference = angle if seed is None else seed[..., None, k]
+        fewest = np.ceil((low - LIMIT_TOLERANCE - angle) / TURN)
+        most = np.floor((high + LIMIT_TOLERANCE - angle) / TURN)
+        turns = np.clip(np.round((reference - angle) / TURN), fewest, most)
+        within = fewest <= most
+        q[..., k] = angle + TURN * np.where(within, turns, 0.0)
+        beyond_limits |= ~within
+    np.maximum(status, IKStatus.JOINT_LIMIT * beyond_limits, out=status, casting='unsafe')
 
 
 def _residuals(arm: SixLinkArm, q, goal, xp):
@@ -321,7 +518,7 @@ def rank_by_seed(solutions: IKSolutions, seed: npt.ArrayLike) -> np.ndarray:
 
     Returns
     -------
-    numpy.ndarray of int, shape (..., 4)
+    numpy.ndarray of int, shape (..., 8)
 
     """
     seed = finite_array(seed, 'seed', (6,))

@@ -39,6 +39,26 @@ def batch(array: np.ndarray, n_last: int) -> tuple[np.ndarray, tuple[int, ...]]:
     return array.reshape((-1,) + array.shape[array.ndim - n_last:]), lead
 
 
+PREVIEW_LENGTH = 64
+"""Characters of a rejected input that an error message quotes."""
+
+
+def preview(value, limit: int = PREVIEW_LENGTH) -> str:
+    """``repr`` of ``value`` cut to ``limit`` characters, saying how long it was when cut."""
+    if isinstance(value, (list, tuple)):
+        shown = ', '.join(preview(item, limit) for item in value[:4])
+        more = f', ... ({len(value)} in all)' if len(value) > 4 else ''
+        return _cut(f'[{shown}{more}]', limit * 2)
+    return _cut(repr(value), limit)
+
+
+def _cut(text: str, limit: int) -> str:
+    """``text`` itself, or its first ``limit`` characters and its length."""
+    if len(text) <= limit:
+        return text
+    return f'{text[:limit]}... ({len(text)} characters)'
+
+
 class SampleError(ValueError):
     """A ``ValueError`` about one sample of a batch; ``index`` says which."""
 

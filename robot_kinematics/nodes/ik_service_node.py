@@ -3,7 +3,8 @@
 """
 ``ik_service_node``: the ``solve_ik`` service (``robot_kinematics_msgs/srv/SolveIK``).
 
-Answers every request with the four closed-form solutions of the 6-link arm
+Answers every request with the eight closed-form solutions of the 6-link arm
+(the paper's four first)
 or with ``success=false``, an error code and the reason; it never dies on
 input. Units: m, rad.
 """
@@ -14,6 +15,7 @@ from rclpy.node import Node
 from robot_kinematics import conversions
 from robot_kinematics.core.ik6 import rank_by_seed, solve_ik
 from robot_kinematics.core.models import SixLinkArm
+from robot_kinematics.core.validation import preview
 from robot_kinematics.nodes import parameters, runner
 from robot_kinematics_msgs.srv import SolveIK
 
@@ -29,7 +31,6 @@ PARAMETERS = {
     'lower_limits': ([-math.pi] * 6, 'lower joint limits, rad'),
     'upper_limits': ([math.pi] * 6, 'upper joint limits, rad'),
     'wrap_angles': (True, 'wrap angles to (-pi, pi]; false keeps the raw branch values'),
-    'wrist_flip': (False, 'return the four solutions with sin(theta5) <= 0'),
 }
 
 
@@ -43,8 +44,7 @@ def build_solver(values: dict) -> dict:
         raise ValueError('base_frame must not be empty')
     arm = SixLinkArm(l1=values['l1'], l2=values['l2'], l3=values['l3'], l4=values['l4'],
                      le=values['le'], joint_names=tuple(values['joint_names']), **limits)
-    return {'arm': arm, 'base_frame': values['base_frame'], 'wrap': values['wrap_angles'],
-            'wrist_flip': values['wrist_flip']}
+    return {'arm': arm, 'base_frame': values['base_frame'], 'wrap': values['wrap_angles']}
 
 
 class IKServiceNode(Node):
@@ -75,21 +75,21 @@ class IKServiceNode(Node):
         response.nearest = -1
         if frame not in ('', solver['base_frame']):
             response.error_code = SolveIK.Response.FRAME_TRANSFORM_FAILURE
-            response.message = (f'pose is in frame {frame!r}; this solver takes poses in '
-                                f'{solver["base_frame"]!r} (it does no tf lookups)')
-            return response
-        try:
-            pose = conversions.matrix_from_pose(request.pose)
-            solutions = solve_ik(arm, pose, wrap=solver['wrap'], wrist_flip=solver['wrist_flip'])
-        except ValueError as error:
-            response.error_code = SolveIK.Response.INVALID_GOAL_CONSTRAINTS
-            response.message = f'invalid pose: {error}'
+            response.message = (f'pose is in frame {preview(frame)}; this solver takes poses '
+                                f'in {preview(solver["base_frame"])} (it does no tf lookups)')
             return response
         try:
             seed = conversions.seed_positions(request.seed, arm.joint_names)
         except ValueError as error:
             response.error_code = SolveIK.Response.INVALID_ROBOT_STATE
             response.message = f'invalid seed: {error}'
+            return response
+        try:
+            pose = conversions.matrix_from_pose(request.pose)
+            solutions = solve_ik(arm, pose, wrap=solver['wrap'], seed=seed)
+        except ValueError as error:
+            response.error_code = SolveIK.Response.INVALID_GOAL_CONSTRAINTS
+            response.message = f'invalid pose: {error}'
             return response
         if seed is not None and solutions.valid.any():
             response.nearest = int(rank_by_seed(solutions, seed)[0])
