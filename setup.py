@@ -29,9 +29,9 @@ setup(
     entry_points={
         'console_scripts': [
             'robot-kinematics = robot_kinematics.cli:main',
-            'ik_service_node = robot_kinematics.nodes.ik_service_node:main',
-            'trajectory_node = robot_kinematics.nodes.trajectory_node:main',
-            'dynamics_node = robot_kinematics.nodes.dynamics_node:main',
+            'ik_service_node = robot_kinematics.ros.nodes.ik_service_node:main',
+            'trajectory_node = robot_kinematics.ros.nodes.trajectory_node:main',
+            'dynamics_node = robot_kinematics.ros.nodes.dynamics_node:main',
         ],
     },
 )

@@ -18,7 +18,7 @@ import time
 
 import numpy as np
 
-from robot_kinematics import processes
+from robot_kinematics.ros import processes
 
 CALLS = 3000
 TRAJECTORY_POINTS = 1000
@@ -45,7 +45,7 @@ def main():
 
 
 def service_latency(node):
-    from robot_kinematics import ros_client
+    from robot_kinematics.ros import client as ros_client
     from robot_kinematics_msgs.srv import SolveIK
     client = node.create_client(SolveIK, 'solve_ik')
     executor = ros_client.executor_for(node)
@@ -72,10 +72,10 @@ def service_latency(node):
 def end_to_end(node):
     from std_msgs.msg import Header
     from trajectory_msgs.msg import JointTrajectory
-    from robot_kinematics import conversions, ros_client
+    from robot_kinematics.ros import client as ros_client, conversions
     from robot_kinematics.core.models import ThreeLinkArm
     from robot_kinematics.core.trajectory import move_duration, straight_line
-    from robot_kinematics.nodes.qos import LATCHED
+    from robot_kinematics.ros.qos import LATCHED
     from robot_kinematics.paper import LINE_END, LINE_START
     period = move_duration(LINE_START, LINE_END, 1.0) / (TRAJECTORY_POINTS - 1)
     move = straight_line(ThreeLinkArm(), LINE_START, LINE_END, 1.0, period)

@@ -144,25 +144,8 @@ def _experiment(args):
     torques = paper.joint_torque_peaks(profile=args.profile, elbow=args.elbow)
     if args.json:
         return {'table1': table1, 'joint2_torque_peaks': torques}
-    return '\n\n'.join([table1_text(table1['solutions']),
-                        torque_peaks_text(torques, args.profile, args.elbow)])
-
-
-def table1_text(records: list[dict]) -> str:
-    """Format Table 1's solutions with their heading."""
-    q_text = ', '.join(f'{v:g}' for v in paper.TABLE1_Q_DEG)
-    arm = SixLinkArm()
-    return (f"Table 1: the IK solutions of the 6-link arm for ({q_text}) deg (the paper's four, "
-            f'then the four it does not count)\n'
-            f'(l1={arm.l1} l2={arm.l2} l3={arm.l3} l4={arm.l4} le={arm.le} m, double precision)\n'
-            + report.solutions_table(records))
-
-
-def torque_peaks_text(summary: list[dict], profile: str, elbow: str) -> str:
-    """Format the joint-2 torque summary with its heading."""
-    return (f'Joint 2 torque terms on the straight line {paper.LINE_START} -> {paper.LINE_END} m '
-            f'({profile} profile, elbow {elbow}): peak |tau| in N m\n'
-            + report.peaks_table(summary))
+    return '\n\n'.join([report.table1_text(table1['solutions']),
+                        report.torque_peaks_text(torques, args.profile, args.elbow)])
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -215,16 +198,16 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _ros(args):
-    from robot_kinematics import ros_cli, ros_client
+    from robot_kinematics.ros import client as ros_client, commands
     try:
         if args.ros_command == 'solve':
-            result, status = ros_cli.solve(args.position, args.quaternion, args.frame,
-                                           _joints(args, 'seed', required=False), args.timeout,
-                                           args.json)
+            result, status = commands.solve(args.position, args.quaternion, args.frame,
+                                            _joints(args, 'seed', required=False), args.timeout,
+                                            args.json)
         elif args.ros_command == 'echo-torques':
-            result, status = ros_cli.echo_torques(args.joint, args.count, args.timeout, args.json)
+            result, status = commands.echo_torques(args.joint, args.count, args.timeout, args.json)
         else:
-            result, status = None, ros_cli.up(args.ros_arguments)
+            result, status = None, commands.up(args.ros_arguments)
     except ros_client.Timeout as error:
         raise ValueError(str(error)) from None
     if status:
@@ -233,7 +216,7 @@ def _ros(args):
 
 
 def _demo(args):
-    from robot_kinematics import demo
+    from robot_kinematics.ros import demo
     status = demo.run()
     if status:
         raise NoSolution('the demo did not complete', None)

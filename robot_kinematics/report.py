@@ -3,13 +3,16 @@
 """
 Results as JSON-ready dicts and as readable tables (degrees labelled).
 
-Shared by the command line and the DDS demo, so both print the same thing.
+All text formatting lives here; the command line and the DDS demo share it, so both
+print the same thing.
 """
 
 import numpy as np
 
+from robot_kinematics import paper
 from robot_kinematics.core.dynamics import TERM_NAMES
 from robot_kinematics.core.ik6 import CONFIGURATIONS, IKSolutions, IKStatus
+from robot_kinematics.core.models import SixLinkArm
 
 PEAK_TERMS = tuple(TERM_NAMES) + ('total',)
 
@@ -61,3 +64,20 @@ def peaks_table(summary: list[dict]) -> str:
             + [f"{high['peaks'][name] / low['peaks'][name]:.6f}"] for name in PEAK_TERMS]
     durations = ', '.join(f"{s['duration']:.4f} s at {s['peak_speed']:g} m/s" for s in summary)
     return table(header, rows) + f'\ndurations: {durations}'
+
+
+def table1_text(records: list[dict]) -> str:
+    """Format Table 1's solutions with their heading."""
+    q_text = ', '.join(f'{v:g}' for v in paper.TABLE1_Q_DEG)
+    arm = SixLinkArm()
+    return (f"Table 1: the IK solutions of the 6-link arm for ({q_text}) deg (the paper's four, "
+            f'then the four it does not count)\n'
+            f'(l1={arm.l1} l2={arm.l2} l3={arm.l3} l4={arm.l4} le={arm.le} m, double precision)\n'
+            + solutions_table(records))
+
+
+def torque_peaks_text(summary: list[dict], profile: str, elbow: str) -> str:
+    """Format the joint-2 torque summary with its heading."""
+    return (f'Joint 2 torque terms on the straight line {paper.LINE_START} -> {paper.LINE_END} m '
+            f'({profile} profile, elbow {elbow}): peak |tau| in N m\n'
+            + peaks_table(summary))

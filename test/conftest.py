@@ -42,7 +42,7 @@ def ros_domain():
 @pytest.fixture(scope='session')
 def ros(ros_domain):
     """rclpy, initialised on the test domain for the whole session."""
-    rclpy = pytest.importorskip('rclpy')
+    import rclpy
     rclpy.init()
     yield rclpy
     rclpy.try_shutdown()
@@ -59,7 +59,7 @@ def client_node(ros, request):
 @pytest.fixture(scope='module')
 def launch(ros_domain, tmp_path_factory):
     """Start node processes by name; every one is stopped when the module ends."""
-    from robot_kinematics import processes
+    from robot_kinematics.ros import processes
     started = []
     logs = tmp_path_factory.mktemp('node_logs')
 

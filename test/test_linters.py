@@ -15,7 +15,7 @@ PACKAGE_XMLS = [ROOT / 'package.xml', ROOT / 'robot_kinematics_msgs' / 'package.
 @pytest.mark.flake8
 @pytest.mark.linter
 def test_flake8():
-    main_with_errors = pytest.importorskip('ament_flake8.main').main_with_errors
+    from ament_flake8.main import main_with_errors
     rc, errors = main_with_errors(argv=PYTHON_PATHS)
     assert rc == 0, f'found {len(errors)} code style errors / warnings:\n' + '\n'.join(errors)
 
@@ -23,7 +23,7 @@ def test_flake8():
 @pytest.mark.linter
 @pytest.mark.pep257
 def test_pep257():
-    main = pytest.importorskip('ament_pep257.main').main
+    from ament_pep257.main import main
     assert main(argv=PYTHON_PATHS) == 0, 'found docstring style errors'
 
 
@@ -43,7 +43,7 @@ def test_copyright():
 @pytest.mark.parametrize('path', PACKAGE_XMLS, ids=lambda p: str(p.relative_to(ROOT)))
 def test_package_xml(path):
     """Each package.xml parses as REP 149 (format 3), as rosdep and colcon read it."""
-    parse_package = pytest.importorskip('catkin_pkg.package').parse_package
+    from catkin_pkg.package import parse_package
     package = parse_package(str(path))
     package.validate()
     assert package.package_format == 3

@@ -7,12 +7,11 @@ import pathlib
 import re
 
 import pytest
+from robot_kinematics.ros import client as ros_client
+from robot_kinematics.ros.qos import LATCHED
+from robot_kinematics_msgs.srv import SolveIK
+from trajectory_msgs.msg import JointTrajectory
 import yaml
-
-ros_client = pytest.importorskip('robot_kinematics.ros_client')
-from robot_kinematics.nodes.qos import LATCHED  # noqa: E402, I100
-from robot_kinematics_msgs.srv import SolveIK  # noqa: E402
-from trajectory_msgs.msg import JointTrajectory  # noqa: E402
 
 EXAMPLES = pathlib.Path(__file__).resolve().parents[1] / 'msg_examples'
 

@@ -2,8 +2,11 @@
 # SPDX-License-Identifier: Apache-2.0
 """Package metadata and shipped parameters agree with the code."""
 
+import json
 import pathlib
 import re
+import subprocess
+import sys
 import xml.etree.ElementTree as ET
 
 import robot_kinematics
@@ -35,7 +38,22 @@ def test_params_file_holds_the_model_defaults():
     assert params['trajectory_node']['ros__parameters']['lengths'] == dynamics['lengths']
 
 
-def test_core_imports_no_ros():
-    for path in (ROOT / 'robot_kinematics' / 'core').glob('*.py'):
-        source = path.read_text()
-        assert not re.search(r'^\s*(import|from)\s+(rclpy|\w+_msgs)', source, re.M), path
+ROS_FREE = ('robot_kinematics.core', 'robot_kinematics.paper', 'robot_kinematics.report',
+            'robot_kinematics.cli')
+"""Modules that must load no ROS package, directly or through what they import."""
+
+
+def test_the_core_and_the_ros_free_cli_load_no_ros_package():
+    """Ask the import machinery, in a fresh interpreter, what importing them loaded."""
+    code = ('import importlib, json, sys\n'
+            f'for name in {ROS_FREE!r}:\n'
+            '    importlib.import_module(name)\n'
+            'print(json.dumps(sorted({m.split(".")[0] for m in sys.modules})))')
+    done = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,
+                          check=True)
+    loaded = json.loads(done.stdout)
+    ros = [name for name in loaded
+           if name in {'rclpy', 'launch', 'launch_ros', 'ament_index_python', 'rpyutils'}
+           or name.endswith(('_msgs', '_interfaces')) or name.startswith('rosidl')]
+    assert ros == [], ros
+    assert 'numpy' in loaded  # the probe does see what was imported

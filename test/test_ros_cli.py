@@ -9,9 +9,7 @@ import sys
 import numpy as np
 import pytest
 
-from robot_kinematics import processes
-
-pytest.importorskip('robot_kinematics_msgs')
+from robot_kinematics.ros import processes
 
 
 def run(*args, env, timeout=60):
@@ -84,7 +82,7 @@ def test_the_demo_runs_the_experiment_over_dds(ros_domain):
 
 @pytest.mark.parametrize('name', sorted(processes.NODE_MODULES))
 def test_each_node_starts_without_launch_and_stops_cleanly(client_node, ros_domain, name):
-    from robot_kinematics import ros_client
+    from robot_kinematics.ros import client as ros_client
     alias = f'{name}_startup_check'
     process = processes.start_node(name, ('--params-file', processes.params_file(),
                                           '-r', f'__node:={alias}'),

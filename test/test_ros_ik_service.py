@@ -12,9 +12,8 @@ from robot_kinematics.core.dh import forward_kinematics
 from robot_kinematics.core.ik6 import CONFIGURATIONS, solve_ik
 from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.rotations import quaternions_from_matrices
-
-ros_client = pytest.importorskip('robot_kinematics.ros_client')
-SolveIK = pytest.importorskip('robot_kinematics_msgs.srv').SolveIK
+from robot_kinematics.ros import client as ros_client
+from robot_kinematics_msgs.srv import SolveIK
 
 TABLE1_POSE = forward_kinematics(SixLinkArm().chain, np.radians(paper.TABLE1_Q_DEG))
 TABLE1_POSITION = TABLE1_POSE[:3, 3]

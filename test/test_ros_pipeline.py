@@ -11,12 +11,11 @@ from robot_kinematics import paper
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.trajectory import straight_line
-
-ros_client = pytest.importorskip('robot_kinematics.ros_client')
-from robot_kinematics.conversions import duration_from_seconds  # noqa: E402, I100
-from robot_kinematics.nodes.qos import LATCHED, STREAM  # noqa: E402
-from sensor_msgs.msg import JointState  # noqa: E402
-from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint  # noqa: E402
+from robot_kinematics.ros import client as ros_client
+from robot_kinematics.ros.conversions import duration_from_seconds
+from robot_kinematics.ros.qos import LATCHED, STREAM
+from sensor_msgs.msg import JointState
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 ARM = ThreeLinkArm()
 

@@ -15,15 +15,15 @@ import subprocess
 import sys
 
 NODE_MODULES = {
-    'ik_service_node': 'robot_kinematics.nodes.ik_service_node',
-    'trajectory_node': 'robot_kinematics.nodes.trajectory_node',
-    'dynamics_node': 'robot_kinematics.nodes.dynamics_node',
+    'ik_service_node': 'robot_kinematics.ros.nodes.ik_service_node',
+    'trajectory_node': 'robot_kinematics.ros.nodes.trajectory_node',
+    'dynamics_node': 'robot_kinematics.ros.nodes.dynamics_node',
 }
 
 
 def params_file() -> str:
     """Find the shipped params file: the installed share directory, else the source tree's."""
-    source = pathlib.Path(__file__).resolve().parents[1] / 'config' / 'robot_kinematics.yaml'
+    source = pathlib.Path(__file__).resolve().parents[2] / 'config' / 'robot_kinematics.yaml'
     if source.is_file():
         return str(source)
     from ament_index_python.packages import get_package_share_directory

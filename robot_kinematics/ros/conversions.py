@@ -14,6 +14,7 @@ from builtin_interfaces.msg import Duration, Time
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 import numpy as np
+from robot_kinematics import paper, report
 from robot_kinematics.core.dynamics import TERM_NAMES, TorqueTerms
 from robot_kinematics.core.ik6 import CONFIGURATIONS, IKStatus
 from robot_kinematics.core.rotations import pose_matrices
@@ -194,3 +195,16 @@ def fill_solve_ik_response(response, solutions, joint_names, header: Header) -> 
         response.error_code = response.NO_IK_SOLUTION
         response.message = 'no valid solution: ' + ', '.join(
             f'{label} {status}' for label, status in zip(CONFIGURATIONS, statuses))
+
+
+def response_records(response) -> list[dict]:
+    """Turn a SolveIK response into :func:`robot_kinematics.report.records`."""
+    return report.records(response.configurations, [s.position for s in response.solutions],
+                          response.valid, response.status, response.position_errors,
+                          response.orientation_errors)
+
+
+def peaks(messages, joint: int) -> dict:
+    """Reduce JointTorques messages to ``max |tau|`` per term and total of one joint (0-based)."""
+    return paper.term_peaks({name: [getattr(m, name) for m in messages]
+                             for name in report.PEAK_TERMS}, joint)

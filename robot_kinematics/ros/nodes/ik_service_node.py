@@ -12,11 +12,10 @@ input. Units: m, rad.
 import math
 
 from rclpy.node import Node
-from robot_kinematics import conversions
 from robot_kinematics.core.ik6 import rank_by_seed, solve_ik
 from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.validation import preview
-from robot_kinematics.nodes import parameters, runner
+from robot_kinematics.ros import conversions, parameters, runner
 from robot_kinematics_msgs.srv import SolveIK
 
 PARAMETERS = {

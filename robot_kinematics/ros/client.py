@@ -14,7 +14,7 @@ from geometry_msgs.msg import PoseStamped
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 from rclpy.parameter_client import AsyncParameterClient
-from robot_kinematics.nodes.qos import STREAM
+from robot_kinematics.ros.qos import STREAM
 from robot_kinematics_msgs.msg import JointTorques
 from robot_kinematics_msgs.srv import SolveIK
 from sensor_msgs.msg import JointState

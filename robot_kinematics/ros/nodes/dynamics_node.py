@@ -16,11 +16,10 @@ import time
 
 import numpy as np
 from rclpy.node import Node
-from robot_kinematics import conversions
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.models import ThreeLinkArm
-from robot_kinematics.nodes import parameters, runner
-from robot_kinematics.nodes.qos import LATCHED, STREAM
+from robot_kinematics.ros import conversions, parameters, runner
+from robot_kinematics.ros.qos import LATCHED, STREAM
 from robot_kinematics_msgs.msg import JointTorques
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Header

@@ -16,12 +16,12 @@ import pathlib
 import tempfile
 
 import rclpy
-from robot_kinematics import cli, processes, ros_client
-from robot_kinematics.conversions import seconds_from_time
+from robot_kinematics import report
 from robot_kinematics.core.rotations import quaternions_from_matrices
-from robot_kinematics.nodes.qos import LATCHED
 from robot_kinematics.paper import table1_pose
-from robot_kinematics.ros_cli import peaks, response_records
+from robot_kinematics.ros import client as ros_client, processes
+from robot_kinematics.ros.conversions import peaks, response_records, seconds_from_time
+from robot_kinematics.ros.qos import LATCHED
 from robot_kinematics_msgs.srv import SolveIK
 from trajectory_msgs.msg import JointTrajectory
 import yaml
@@ -48,10 +48,10 @@ def run(domain_id: int | None = None) -> int:
     rclpy.init()
     node = rclpy.create_node('robot_kinematics_demo')
     try:
-        print(cli.table1_text(solve_table1(node)))
+        print(report.table1_text(solve_table1(node)))
         summary = torque_summary(node)
         print()
-        print(cli.torque_peaks_text(summary, settings['profile'], settings['elbow']))
+        print(report.torque_peaks_text(summary, settings['profile'], settings['elbow']))
         print(f'(through DDS on ROS domain {domain_id}: solve_ik, joint_trajectory and '
               f'{sum(s["messages"] for s in summary)} joint_torques messages; logs in {logs})')
         return 0

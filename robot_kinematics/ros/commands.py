@@ -12,21 +12,14 @@ import json
 
 import rclpy
 
-from robot_kinematics import paper, report, ros_client
-from robot_kinematics.conversions import seconds_from_time
+from robot_kinematics import report
 from robot_kinematics.core.dynamics import TERM_NAMES
-from robot_kinematics.nodes import runner
-from robot_kinematics.nodes.dynamics_node import DynamicsNode
-from robot_kinematics.nodes.ik_service_node import IKServiceNode
-from robot_kinematics.nodes.trajectory_node import TrajectoryNode
+from robot_kinematics.ros import client as ros_client, conversions, runner
+from robot_kinematics.ros.conversions import seconds_from_time
+from robot_kinematics.ros.nodes.dynamics_node import DynamicsNode
+from robot_kinematics.ros.nodes.ik_service_node import IKServiceNode
+from robot_kinematics.ros.nodes.trajectory_node import TrajectoryNode
 from robot_kinematics_msgs.srv import SolveIK
-
-
-def response_records(response) -> list[dict]:
-    """Turn a SolveIK response into :func:`robot_kinematics.report.records`."""
-    return report.records(response.configurations, [s.position for s in response.solutions],
-                          response.valid, response.status, response.position_errors,
-                          response.orientation_errors)
 
 
 def solve(position, quaternion, frame_id: str, seed, timeout: float, as_json: bool):
@@ -40,7 +33,7 @@ def solve(position, quaternion, frame_id: str, seed, timeout: float, as_json: bo
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
-    records = response_records(response)
+    records = conversions.response_records(response)
     nearest = response.nearest if response.nearest >= 0 else None
     result = {'success': response.success, 'error_code': response.error_code,
               'message': response.message, 'solutions': records, 'nearest': nearest}
@@ -87,9 +80,3 @@ def up(ros_arguments) -> int:
     """Run the three nodes in one process until Ctrl-C or SIGTERM."""
     return runner.run(IKServiceNode, TrajectoryNode, DynamicsNode,
                       args=['robot-kinematics', '--ros-args', *ros_arguments])
-
-
-def peaks(messages, joint: int) -> dict:
-    """Reduce JointTorques messages to ``max |tau|`` per term and total of one joint (0-based)."""
-    return paper.term_peaks({name: [getattr(m, name) for m in messages]
-                             for name in report.PEAK_TERMS}, joint)

@@ -11,11 +11,11 @@ whenever a parameter changes, and rejects a change that gives no valid move
 
 from nav_msgs.msg import Path
 from rclpy.node import Node
-from robot_kinematics import conversions, paper
+from robot_kinematics import paper
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.trajectory import straight_line
-from robot_kinematics.nodes import parameters, runner
-from robot_kinematics.nodes.qos import LATCHED
+from robot_kinematics.ros import conversions, parameters, runner
+from robot_kinematics.ros.qos import LATCHED
 from std_msgs.msg import Header
 from trajectory_msgs.msg import JointTrajectory
 
