@@ -29,9 +29,9 @@ setup(
     entry_points={
         'console_scripts': [
             'robot-kinematics = robot_kinematics.cli:main',
-            'ik_service_node = robot_kinematics.ros.nodes.ik_service_node:main',
-            'trajectory_node = robot_kinematics.ros.nodes.trajectory_node:main',
-            'dynamics_node = robot_kinematics.ros.nodes.dynamics_node:main',
+            'ik_service_node = robot_kinematics.ros.entry:ik_service_node',
+            'trajectory_node = robot_kinematics.ros.entry:trajectory_node',
+            'dynamics_node = robot_kinematics.ros.entry:dynamics_node',
         ],
     },
 )

@@ -34,4 +34,7 @@ dynamics_node:
     masses: [20.0, 6.6, 7.5]                         # kg, point masses at the link ends
     actuator_inertias: [5.654609, 2.004699, 0.8237586]  # kg m^2
     gravity: 9.81                                    # m/s^2 along -z
-    playback_rate: 0.0             # 0: as fast as possible; 1: real time; 2: twice as fast
+    playback_rate: 1.0             # joint_torques pace: 1 real time; 2 twice as fast; 0 at once
+    max_points: 100000             # largest accepted trajectory
+    max_name_length: 256           # longest accepted frame id or joint name, characters
+    max_playback_duration: 3600.0  # longest accepted playback, s

@@ -8,6 +8,7 @@ find_package(sensor_msgs REQUIRED)
 find_package(std_msgs REQUIRED)
 
 rosidl_generate_interfaces(${PROJECT_NAME}
+  "msg/JointTorqueProfile.msg"
   "msg/JointTorques.msg"
   "srv/SolveIK.srv"
   DEPENDENCIES geometry_msgs sensor_msgs std_msgs

@@ -80,7 +80,7 @@ def test_the_demo_runs_the_experiment_over_dds(ros_domain):
                                    rel=1e-6)
 
 
-@pytest.mark.parametrize('name', sorted(processes.NODE_MODULES))
+@pytest.mark.parametrize('name', sorted(processes.NODES))
 def test_each_node_starts_without_launch_and_stops_cleanly(client_node, ros_domain, name):
     from robot_kinematics.ros import client as ros_client
     alias = f'{name}_startup_check'

@@ -29,6 +29,9 @@ peak speed, constant deceleration for the last quarter."""
 TRAPEZOID_RAMP = 0.25
 """Fraction of the duration spent accelerating (and again decelerating)."""
 
+MAX_SAMPLES = 100_000
+"""Default bound on the samples of one move: about 17 MB of arrays."""
+
 
 def profile_shape(profile: str, tau: np.ndarray):
     """
@@ -106,7 +109,7 @@ def _segment(start, end, peak_speed: float, profile: str):
 
 def straight_line(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
                   peak_speed: float, period: float, profile: str = 'quintic',
-                  elbow: str = 'up') -> LineTrajectory:
+                  elbow: str = 'up', max_samples: int = MAX_SAMPLES) -> LineTrajectory:
     """
     Sample the straight-line move from ``start`` to ``end``.
 
@@ -125,17 +128,23 @@ def straight_line(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
         Speed profile, one of :data:`PROFILES`.
     elbow : {'up', 'down'}
         Elbow branch, ``'up'`` (theta3 <= 0) or ``'down'``.
+    max_samples : int
+        Largest number of samples accepted, checked before any is computed.
 
     Raises
     ------
     ValueError
-        For a bad parameter, a path leaving the workspace or crossing a
-        singularity, naming the first bad sample.
+        For a bad parameter, more samples than ``max_samples``, a path leaving
+        the workspace or crossing a singularity, naming the first bad sample.
 
     """
     start, end, length, duration = _segment(start, end, peak_speed, profile)
     if not (np.isfinite(period) and 0.0 < period <= duration):
         raise ValueError(f'period must be in (0, {duration:g}] s (the duration), got {period}')
+    if not duration / period < max_samples:
+        raise ValueError(f'a move of {duration:g} s sampled every {period:g} s needs '
+                         f'{duration / period + 1:.4g} samples, more than max_samples '
+                         f'({max_samples})')
     n_steps = int(np.ceil(duration / period - 1e-9))
     time = np.minimum(np.arange(n_steps + 1) * period, duration)
     sigma, rate, curvature, _ = profile_shape(profile, time / duration)

@@ -48,11 +48,11 @@ def preview(value, limit: int = PREVIEW_LENGTH) -> str:
     if isinstance(value, (list, tuple)):
         shown = ', '.join(preview(item, limit) for item in value[:4])
         more = f', ... ({len(value)} in all)' if len(value) > 4 else ''
-        return _cut(f'[{shown}{more}]', limit * 2)
-    return _cut(repr(value), limit)
+        return shorten(f'[{shown}{more}]', limit * 2)
+    return shorten(repr(value), limit)
 
 
-def _cut(text: str, limit: int) -> str:
+def shorten(text: str, limit: int) -> str:
     """``text`` itself, or its first ``limit`` characters and its length."""
     if len(text) <= limit:
         return text

@@ -3,7 +3,8 @@
 """
 Client side of the nodes, for users without ros2cli.
 
-Call ``solve_ik``, set a node's parameters, collect ``joint_torques``. Used by
+Call ``solve_ik``, set a node's parameters, collect ``joint_torque_profile`` and
+``joint_torques``. Used by
 the ``robot-kinematics`` ROS subcommands, the demo and the integration tests.
 """
 
@@ -14,8 +15,9 @@ from geometry_msgs.msg import PoseStamped
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 from rclpy.parameter_client import AsyncParameterClient
-from robot_kinematics.ros.qos import STREAM
-from robot_kinematics_msgs.msg import JointTorques
+from robot_kinematics.ros.conversions import nanoseconds, seconds_from_time
+from robot_kinematics.ros.qos import LATCHED, STREAM
+from robot_kinematics_msgs.msg import JointTorqueProfile, JointTorques
 from robot_kinematics_msgs.srv import SolveIK
 from sensor_msgs.msg import JointState
 
@@ -76,18 +78,32 @@ def call(node, client, request, timeout: float = 10.0):
 
 
 def set_parameters(node, target: str, values: dict, timeout: float = 10.0) -> list:
-    """Set parameters of node ``target``; return their ``SetParametersResult``s."""
-    client = AsyncParameterClient(node, target)
-    if not client.wait_for_services(timeout_sec=timeout):
-        raise Timeout(f'the parameter services of {target} are not available')
+    """
+    Set parameters of node ``target`` one by one (``ros2 param set``); return their results.
+
+    Each is validated on its own, so a change valid only as a pair (swapping
+    ``start`` and ``end``) needs :func:`set_parameters_atomically`.
+    """
+    client = _parameter_client(node, target, timeout)
     future = client.set_parameters([Parameter(name, value=v) for name, v in values.items()])
     wait_until(node, future.done, timeout, f'{target} to set {sorted(values)}')
     return list(future.result().results)
 
 
-def nanoseconds(stamp) -> int:
-    """Convert a ``builtin_interfaces`` Time or Duration to integer nanoseconds."""
-    return stamp.sec * 1_000_000_000 + stamp.nanosec
+def set_parameters_atomically(node, target: str, values: dict, timeout: float = 10.0):
+    """Set parameters of node ``target`` all at once or none; return the one result."""
+    client = _parameter_client(node, target, timeout)
+    future = client.set_parameters_atomically([Parameter(name, value=v)
+                                               for name, v in values.items()])
+    wait_until(node, future.done, timeout, f'{target} to set {sorted(values)} atomically')
+    return future.result().result
+
+
+def _parameter_client(node, target: str, timeout: float) -> AsyncParameterClient:
+    client = AsyncParameterClient(node, target)
+    if not client.wait_for_services(timeout_sec=timeout):
+        raise Timeout(f'the parameter services of {target} are not available')
+    return client
 
 
 def point_stamps(trajectory) -> set[int]:
@@ -96,11 +112,38 @@ def point_stamps(trajectory) -> set[int]:
     return {start + nanoseconds(point.time_from_start) for point in trajectory.points}
 
 
+class ProfileCollector:
+    """Subscribes to the latched ``joint_torque_profile`` and keeps every profile received."""
+
+    def __init__(self, node, topic: str = 'joint_torque_profile'):
+        self.profiles: list[JointTorqueProfile] = []
+        self._node = node
+        self.subscription = node.create_subscription(JointTorqueProfile, topic,
+                                                     self.profiles.append, LATCHED)
+
+    def for_trajectory(self, trajectory, timeout: float = 10.0) -> JointTorqueProfile:
+        """Spin until the profile of ``trajectory`` (same start, same points) is in; return it."""
+        start = nanoseconds(trajectory.header.stamp)
+        times = [seconds_from_time(point.time_from_start) for point in trajectory.points]
+
+        def matches(profile):
+            return (nanoseconds(profile.header.stamp) == start
+                    and len(profile.time_from_start) == len(times)
+                    and max(abs(a - b) for a, b in zip(profile.time_from_start, times)) < 1e-9)
+
+        def found():
+            return next((profile for profile in reversed(self.profiles) if matches(profile)),
+                        None)
+        wait_until(self._node, lambda: found() is not None, timeout,
+                   f'the torque profile of a {len(times)}-point trajectory')
+        return found()
+
+
 class TorqueCollector:
     """
-    Subscribes to ``joint_torques`` and keeps every message received.
+    Subscribes to the ``joint_torques`` stream and keeps every message received.
 
-    A trajectory arrives as a burst of one message per point. rclpy's executor
+    When the stream comes as a burst (``playback_rate`` 0), rclpy's executor
     takes one message per wait (about 0.1 ms each), so the callback drains the
     rest of the burst directly from the subscription, as the executor itself
     takes a message.
@@ -123,28 +166,6 @@ class TorqueCollector:
         wait_until(self._node, lambda: len(self.messages) >= count, timeout,
                    f'{count} joint_torques messages (have {len(self.messages)})')
         return self.messages[:count]
-
-    def for_trajectory(self, trajectory, timeout: float = 10.0) -> list[JointTorques]:
-        """
-        Spin until every point of ``trajectory`` has its torques; return them in order.
-
-        Messages are matched by stamp: the trajectory's start plus each point's
-        ``time_from_start``.
-        """
-        wanted = point_stamps(trajectory)
-        found, scanned = {}, 0
-
-        def complete():
-            nonlocal scanned
-            for message in self.messages[scanned:]:
-                stamp = nanoseconds(message.header.stamp)
-                if stamp in wanted:
-                    found[stamp] = message
-            scanned = len(self.messages)
-            return len(found) == len(wanted)
-        wait_until(self._node, complete, timeout,
-                   f'the torques of a {len(wanted)}-point trajectory')
-        return [found[stamp] for stamp in sorted(found)]
 
     def wait_for_publisher(self, timeout: float = 10.0) -> None:
         """Spin until a publisher of the topic is matched."""

@@ -79,4 +79,5 @@ def echo_torques(joint: int, count: int, timeout: float, as_json: bool):
 def up(ros_arguments) -> int:
     """Run the three nodes in one process until Ctrl-C or SIGTERM."""
     return runner.run(IKServiceNode, TrajectoryNode, DynamicsNode,
-                      args=['robot-kinematics', '--ros-args', *ros_arguments])
+                      args=['robot-kinematics', '--ros-args', *ros_arguments],
+                      program='robot-kinematics ros up')

@@ -14,22 +14,36 @@ from builtin_interfaces.msg import Duration, Time
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 import numpy as np
-from robot_kinematics import paper, report
+from robot_kinematics import report
 from robot_kinematics.core.dynamics import TERM_NAMES, TorqueTerms
 from robot_kinematics.core.ik6 import CONFIGURATIONS, IKStatus
 from robot_kinematics.core.rotations import pose_matrices
 from robot_kinematics.core.trajectory import LineTrajectory
-from robot_kinematics_msgs.msg import JointTorques
+from robot_kinematics.core.validation import preview
+from robot_kinematics_msgs.msg import JointTorqueProfile, JointTorques
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Header
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 NANOSECONDS = 1_000_000_000
 
+LAST_STAMP_NS = (2 ** 31 - 1) * NANOSECONDS + NANOSECONDS - 1
+"""The latest time a ``builtin_interfaces/Time`` holds (int32 seconds), ns."""
+
 
 def seconds_from_time(stamp) -> float:
     """Convert a ``builtin_interfaces`` Time or Duration to seconds."""
     return stamp.sec + stamp.nanosec * 1e-9
+
+
+def nanoseconds(stamp) -> int:
+    """Convert a ``builtin_interfaces`` Time or Duration to integer nanoseconds."""
+    return stamp.sec * NANOSECONDS + stamp.nanosec
+
+
+def time_from_nanoseconds(total: int) -> Time:
+    """Convert nanoseconds (0 to :data:`LAST_STAMP_NS`) to a ``builtin_interfaces/Time``."""
+    return Time(sec=total // NANOSECONDS, nanosec=total % NANOSECONDS)
 
 
 def duration_from_seconds(seconds: float) -> Duration:
@@ -40,8 +54,14 @@ def duration_from_seconds(seconds: float) -> Duration:
 
 def time_after(stamp: Time, seconds: float) -> Time:
     """Return the ``builtin_interfaces/Time`` that is ``seconds`` after ``stamp``."""
-    total = stamp.sec * NANOSECONDS + stamp.nanosec + int(round(seconds * NANOSECONDS))
-    return Time(sec=total // NANOSECONDS, nanosec=total % NANOSECONDS)
+    return time_from_nanoseconds(nanoseconds(stamp) + int(round(seconds * NANOSECONDS)))
+
+
+def doubles(values: np.ndarray) -> array:
+    """Pack a float64 array (any shape, row-major) as the ``array('d')`` of a ``float64[]``."""
+    packed = array('d')
+    packed.frombytes(np.ascontiguousarray(values, dtype=np.float64).tobytes())
+    return packed
 
 
 def matrix_from_pose(pose: PoseStamped) -> np.ndarray:
@@ -66,7 +86,7 @@ def seed_positions(seed: JointState, joint_names) -> np.ndarray | None:
     if not seed.name:
         return positions
     if sorted(seed.name) != sorted(joint_names):
-        raise ValueError(f'seed joints {list(seed.name)} are not {list(joint_names)}')
+        raise ValueError(f'seed joints {preview(list(seed.name))} are not {list(joint_names)}')
     order = [list(seed.name).index(name) for name in joint_names]
     return positions[order]
 
@@ -99,28 +119,33 @@ def path_message(header: Header, move: LineTrajectory) -> Path:
     return Path(header=header, poses=poses)
 
 
-def trajectory_arrays(trajectory: JointTrajectory, joint_names):
+def trajectory_arrays(trajectory: JointTrajectory, joint_names, max_points: int):
     """
     Read times (s) and q, qd, qdd (N, 3) of a trajectory, in the order of ``joint_names``.
 
     Returns ``(time, q, qd, qdd, derived)``: when every point lacks velocities
     and accelerations, both are derived from the positions by second-order
     finite differences (``numpy.gradient``, ``derived`` is True); a trajectory
-    with only some of them is rejected.
+    with only some of them is rejected. Sizes are checked before any point is
+    read, so a rejected trajectory costs no more than its message.
 
     Raises
     ------
     ValueError
-        For no points, unknown or missing joints, mismatched array lengths,
-        NaN or infinite values, or times that do not increase.
+        For no points or more than ``max_points``, unknown, missing or repeated
+        joints, mismatched array lengths, NaN or infinite values, negative
+        times or times that do not increase; it quotes a bounded prefix of the
+        offending input.
 
     """
     names = list(trajectory.joint_names)
-    if sorted(names) != sorted(joint_names) or len(set(names)) != len(names):
-        raise ValueError(f'joints {names} are not {list(joint_names)}')
+    _check_names(names, list(joint_names))
     points = trajectory.points
     if not points:
         raise ValueError('the trajectory has no points')
+    if len(points) > max_points:
+        raise ValueError(f'the trajectory has {len(points)} points, more than max_points '
+                         f'({max_points})')
     n_joints = len(names)
     columns = {'positions': [], 'velocities': [], 'accelerations': []}
     for k, point in enumerate(points):
@@ -129,9 +154,14 @@ def trajectory_arrays(trajectory: JointTrajectory, joint_names):
             if len(entries) not in (0, n_joints) or (field == 'positions' and not len(entries)):
                 raise ValueError(f'point {k} has {len(entries)} {field} for {n_joints} joints')
             values.append(entries)
-    time = np.array([seconds_from_time(p.time_from_start) for p in points])
-    if (np.diff(time) <= 0).any():
-        k = int(np.argmax(np.diff(time) <= 0)) + 1
+    time_ns = np.array([nanoseconds(p.time_from_start) for p in points], dtype=np.int64)
+    if (time_ns < 0).any():
+        k = int(np.argmax(time_ns < 0))
+        raise ValueError(f'point {k} has a negative time_from_start '
+                         f'({time_ns[k] / NANOSECONDS:g} s)')
+    time = time_ns / NANOSECONDS
+    if (np.diff(time_ns) <= 0).any():
+        k = int(np.argmax(np.diff(time_ns) <= 0)) + 1
         raise ValueError(f'time_from_start must increase: point {k} is at {time[k]:g} s, '
                          f'after {time[k - 1]:g} s')
     order = [names.index(name) for name in joint_names]
@@ -148,8 +178,9 @@ def trajectory_arrays(trajectory: JointTrajectory, joint_names):
         if len(points) < 3:
             raise ValueError('velocities and accelerations are missing and cannot be derived '
                              'from fewer than 3 points')
-        qd = np.gradient(q, time, axis=0, edge_order=2)
-        rates = [qd, np.gradient(qd, time, axis=0, edge_order=2)]
+        with np.errstate(all='ignore'):  # huge positions overflow; the check below says so
+            qd = np.gradient(q, time, axis=0, edge_order=2)
+            rates = [qd, np.gradient(qd, time, axis=0, edge_order=2)]
     elif len(rates) == 1:
         raise ValueError('the trajectory has velocities or accelerations but not both')
     qd, qdd = rates
@@ -160,20 +191,66 @@ def trajectory_arrays(trajectory: JointTrajectory, joint_names):
     return time, q, qd, qdd, derived
 
 
-def torque_messages(header: Header, joint_names, time, terms: TorqueTerms) -> list[JointTorques]:
-    """Build one JointTorques message per point, stamped at ``header.stamp + time``."""
-    columns = {name: getattr(terms, name).tolist() for name in TERM_NAMES}
-    totals = terms.total.tolist()
-    names = list(joint_names)
-    messages = []
-    for k, t in enumerate(time.tolist()):
-        message = JointTorques(header=Header(stamp=time_after(header.stamp, t),
-                                             frame_id=header.frame_id), joint_names=names)
-        for name in TERM_NAMES:
-            setattr(message, name, array('d', columns[name][k]))
-        message.total = array('d', totals[k])
-        messages.append(message)
-    return messages
+def _check_names(names: list, joint_names: list) -> None:
+    """Raise ValueError unless ``names`` are ``joint_names`` in some order, saying what differs."""
+    if len(names) != len(joint_names):
+        raise ValueError(f'the trajectory names {len(names)} joints ({preview(names)}); '
+                         f'this arm has {len(joint_names)}: {joint_names}')
+    if sorted(names) == sorted(joint_names):
+        return
+    repeated = sorted({name for name in names if names.count(name) > 1})
+    unknown = [name for name in names if name not in joint_names]
+    missing = [name for name in joint_names if name not in names]
+    details = '; '.join(f'{what} {preview(found)}' for what, found in (
+        ('repeated', repeated), ('unknown', unknown), ('missing', missing)) if found)
+    raise ValueError(f'joints {preview(names)} are not {joint_names}: {details}')
+
+
+def trajectory_start_ns(header: Header, now_ns: int, last_time: float) -> int:
+    """
+    Return the trajectory's start, ns: its header stamp, or ``now_ns`` when that is zero.
+
+    Raises ValueError when the stamp is negative or the last point's stamp
+    (start + ``last_time`` s) would not fit a ``builtin_interfaces/Time``.
+    """
+    start = nanoseconds(header.stamp) or now_ns
+    if start < 0:
+        raise ValueError(f'header.stamp is negative ({start / NANOSECONDS:g} s)')
+    if start + int(round(last_time * NANOSECONDS)) > LAST_STAMP_NS:
+        raise ValueError(f'the last point would be stamped at '
+                         f'{(start / NANOSECONDS + last_time):.0f} s, beyond the int32 seconds of '
+                         f'builtin_interfaces/Time')
+    return start
+
+
+def torque_message(stamp_ns: int, frame_id: str, joint_names: list, terms: TorqueTerms,
+                   k: int) -> JointTorques:
+    """Build the JointTorques message of point ``k`` of ``terms``, stamped at ``stamp_ns``."""
+    message = JointTorques(header=Header(stamp=time_from_nanoseconds(stamp_ns),
+                                         frame_id=frame_id), joint_names=joint_names)
+    for name in TERM_NAMES:
+        setattr(message, name, doubles(getattr(terms, name)[k]))
+    message.total = doubles(terms.total[k])
+    return message
+
+
+def torque_profile_message(start_ns: int, frame_id: str, joint_names, time: np.ndarray,
+                           terms: TorqueTerms) -> JointTorqueProfile:
+    """Build the JointTorqueProfile of a whole trajectory: each term row-major, point by point."""
+    message = JointTorqueProfile(header=Header(stamp=time_from_nanoseconds(start_ns),
+                                               frame_id=frame_id),
+                                 joint_names=list(joint_names), time_from_start=doubles(time))
+    for name in TERM_NAMES:
+        setattr(message, name, doubles(getattr(terms, name)))
+    message.total = doubles(terms.total)
+    return message
+
+
+def profile_terms(profile: JointTorqueProfile) -> dict:
+    """Unpack the terms and total of a JointTorqueProfile as (N, joints) arrays, N m, by name."""
+    n_joints = len(profile.joint_names)
+    return {name: np.asarray(getattr(profile, name)).reshape(-1, n_joints)
+            for name in TERM_NAMES + ('total',)}
 
 
 def fill_solve_ik_response(response, solutions, joint_names, header: Header) -> None:
@@ -202,9 +279,3 @@ def response_records(response) -> list[dict]:
     return report.records(response.configurations, [s.position for s in response.solutions],
                           response.valid, response.status, response.position_errors,
                           response.orientation_errors)
-
-
-def peaks(messages, joint: int) -> dict:
-    """Reduce JointTorques messages to ``max |tau|`` per term and total of one joint (0-based)."""
-    return paper.term_peaks({name: [getattr(m, name) for m in messages]
-                             for name in report.PEAK_TERMS}, joint)

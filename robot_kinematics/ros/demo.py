@@ -7,7 +7,7 @@ Starts ``ik_service_node``, ``trajectory_node`` and ``dynamics_node`` as
 separate processes (each in its own process group) on a private ROS domain
 with localhost discovery, calls ``solve_ik`` with Table 1's pose, lets the
 trajectory node publish at 0.5 and then 1.0 m/s, collects the dynamics node's
-torques, prints the four solutions and the joint-2 torque summary, and stops
+torque profiles, prints the solutions and the joint-2 torque summary, and stops
 every process it started.
 """
 
@@ -16,11 +16,12 @@ import pathlib
 import tempfile
 
 import rclpy
-from robot_kinematics import report
+from robot_kinematics import paper, report
 from robot_kinematics.core.rotations import quaternions_from_matrices
+from robot_kinematics.core.trajectory import move_duration
 from robot_kinematics.paper import table1_pose
 from robot_kinematics.ros import client as ros_client, processes
-from robot_kinematics.ros.conversions import peaks, response_records, seconds_from_time
+from robot_kinematics.ros.conversions import profile_terms, response_records, seconds_from_time
 from robot_kinematics.ros.qos import LATCHED
 from robot_kinematics_msgs.srv import SolveIK
 from trajectory_msgs.msg import JointTrajectory
@@ -44,16 +45,17 @@ def run(domain_id: int | None = None) -> int:
     logs = pathlib.Path(tempfile.mkdtemp(prefix='robot_kinematics_demo_'))
     started = [processes.start_node(name, ('--params-file', params), env,
                                     open(logs / f'{name}.log', 'w'))
-               for name in processes.NODE_MODULES]
+               for name in processes.NODES]
     rclpy.init()
     node = rclpy.create_node('robot_kinematics_demo')
     try:
         print(report.table1_text(solve_table1(node)))
-        summary = torque_summary(node)
+        summary = torque_summary(node, settings)
         print()
         print(report.torque_peaks_text(summary, settings['profile'], settings['elbow']))
         print(f'(through DDS on ROS domain {domain_id}: solve_ik, joint_trajectory and '
-              f'{sum(s["messages"] for s in summary)} joint_torques messages; logs in {logs})')
+              f'joint_torque_profile, {sum(s["points"] for s in summary)} points; logs in '
+              f'{logs})')
         return 0
     except ros_client.Timeout as error:
         print(f'robot-kinematics demo: error: {error} (node logs in {logs})')
@@ -73,23 +75,28 @@ def solve_table1(node) -> list[dict]:
     return response_records(response)
 
 
-def torque_summary(node) -> list[dict]:
+def torque_summary(node, settings: dict) -> list[dict]:
     """Publish the move at each speed and reduce the received joint-2 torques to peaks."""
     trajectories = []
     node.create_subscription(JointTrajectory, 'joint_trajectory', trajectories.append, LATCHED)
-    collector = ros_client.TorqueCollector(node)
+    collector = ros_client.ProfileCollector(node)
     summary = []
     for speed, period in SPEEDS_AND_PERIODS:
-        seen = len(trajectories)
-        results = ros_client.set_parameters(node, 'trajectory_node',
-                                            {'peak_speed': speed, 'period': period}, TIMEOUT)
-        if not all(result.successful for result in results):
-            raise ros_client.Timeout(f'trajectory_node refused the move: {results}')
-        ros_client.wait_until(node, lambda: len(trajectories) > seen, TIMEOUT,
-                              f'the {speed:g} m/s trajectory')
+        result = ros_client.set_parameters_atomically(
+            node, 'trajectory_node', {'peak_speed': speed, 'period': period}, TIMEOUT)
+        if not result.successful:
+            raise ros_client.Timeout(f'trajectory_node refused the move: {result.reason}')
+        # A set that changes nothing republishes nothing: the latched trajectory is current.
+        duration = move_duration(settings['start'], settings['end'], speed, settings['profile'])
+
+        def current():
+            return trajectories and abs(seconds_from_time(
+                trajectories[-1].points[-1].time_from_start) - duration) < 1e-6
+        ros_client.wait_until(node, current, TIMEOUT, f'the {speed:g} m/s trajectory')
         trajectory = trajectories[-1]
-        messages = collector.for_trajectory(trajectory, TIMEOUT)
+        profile = collector.for_trajectory(trajectory, TIMEOUT)
         summary.append({'peak_speed': speed,
                         'duration': seconds_from_time(trajectory.points[-1].time_from_start),
-                        'peaks': peaks(messages, 1), 'messages': len(messages)})
+                        'peaks': paper.term_peaks(profile_terms(profile), 1),
+                        'points': len(profile.time_from_start)})
     return summary

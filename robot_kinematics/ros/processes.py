@@ -14,11 +14,7 @@ import signal
 import subprocess
 import sys
 
-NODE_MODULES = {
-    'ik_service_node': 'robot_kinematics.ros.nodes.ik_service_node',
-    'trajectory_node': 'robot_kinematics.ros.nodes.trajectory_node',
-    'dynamics_node': 'robot_kinematics.ros.nodes.dynamics_node',
-}
+from robot_kinematics.ros.entry import NODES
 
 
 def params_file() -> str:
@@ -45,8 +41,11 @@ def isolated_environment(domain_id: int) -> dict:
 
 
 def start_node(name: str, ros_arguments=(), env=None, log=None) -> subprocess.Popen:
-    """Start one of :data:`NODE_MODULES` as ``python -m`` in a new process group."""
-    command = [sys.executable, '-m', NODE_MODULES[name], '--ros-args', *ros_arguments]
+    """Start one of :data:`~robot_kinematics.ros.entry.NODES` in a new process group."""
+    if name not in NODES:
+        raise ValueError(f'no node {name!r}; the nodes are {NODES}')
+    command = [sys.executable, '-m', 'robot_kinematics.ros.entry', name, '--ros-args',
+               *ros_arguments]
     return subprocess.Popen(command, env=env, stdin=subprocess.DEVNULL,
                             stdout=log or subprocess.DEVNULL, stderr=subprocess.STDOUT,
                             start_new_session=True)

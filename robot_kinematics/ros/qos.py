@@ -1,17 +1,32 @@
 # Copyright 2026 The robot_kinematics authors
 # SPDX-License-Identifier: Apache-2.0
-"""The quality-of-service profiles the nodes share, so publishers and subscribers match."""
+"""
+The quality-of-service profiles the nodes share, so publishers and subscribers match.
+
+README, "Topics and QoS", lists which topic uses which, with the matching
+``ros2 topic echo`` flags.
+"""
 
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 LATCHED = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST,
                      reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
-"""Reliable, transient local: a late subscriber still gets the last message."""
+"""Reliable, transient local, depth 1: the current state, which a late subscriber gets too."""
 
-STREAM = QoSProfile(depth=5000, history=HistoryPolicy.KEEP_LAST,
+VOLATILE = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST,
+                      reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.VOLATILE)
+"""rclpy's and rclcpp's default (reliable, volatile, depth 10): what a plain publisher offers."""
+
+STREAM = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
                     reliability=ReliabilityPolicy.RELIABLE,
-                    durability=DurabilityPolicy.TRANSIENT_LOCAL)
-"""Reliable and transient local with a deep history: a trajectory's points published at
-once are not lost, even by a subscriber whose discovery completes just after; volatile
-subscribers (``ros2 topic echo`` by default) match too and get only what follows."""
+                    durability=DurabilityPolicy.VOLATILE)
+"""A live signal: reliable and volatile, so a late subscriber gets nothing old; depth 100
+absorbs a burst of points published at once."""
+
+SERVICE = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
+                     reliability=ReliabilityPolicy.RELIABLE,
+                     durability=DurabilityPolicy.VOLATILE)
+"""``solve_ik``: the services default with a deeper queue, so that requests from many
+concurrent clients wait instead of being dropped."""

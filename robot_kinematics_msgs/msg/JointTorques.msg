@@ -1,7 +1,7 @@
 # Joint torques of the 3-link arm split into the terms of the paper's eq. 3.3, N m.
 # Each array holds one value per joint, in the order of joint_names; total is their sum.
 
-std_msgs/Header header      # stamp: trajectory start + time_from_start of the point
+std_msgs/Header header      # stamp: the trajectory's start + time_from_start of the point
 string[] joint_names
 
 float64[] effective_inertia  # D_ii qdd_i

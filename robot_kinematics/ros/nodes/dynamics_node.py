@@ -3,126 +3,186 @@
 """
 ``dynamics_node``: per-term joint torques of every trajectory point.
 
-Subscribes to ``joint_trajectory``; for each accepted trajectory publishes one
-``joint_torques`` (``robot_kinematics_msgs/JointTorques``) message per point
-and, per term, a ``sensor_msgs/JointState`` on ``joint_torques/<term>`` with
-the torques in ``effort``, stamped at the trajectory's start plus the point's
-``time_from_start`` (its receipt time when the header stamp is zero). Units:
-rad, rad/s, rad/s^2, N m.
+Subscribes to ``joint_trajectory`` (from volatile and transient-local
+publishers alike, each trajectory processed once). For each accepted
+trajectory it publishes at once the whole breakdown as one latched
+``joint_torque_profile`` (``robot_kinematics_msgs/JointTorqueProfile``), then
+plays it back as a live stream: one ``joint_torques``
+(``robot_kinematics_msgs/JointTorques``) per point and, per term and only
+while subscribed, a ``sensor_msgs/JointState`` on ``joint_torques/<term>``
+with the torques in ``effort``. Points are stamped at the trajectory's start
+plus their ``time_from_start`` and, in real time, published when the node's
+clock reaches that stamp. Units: rad, rad/s, rad/s^2, N m.
 """
 
-import math
-import time
+from collections import deque
 
 import numpy as np
 from rclpy.node import Node
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.models import ThreeLinkArm
+from robot_kinematics.core.validation import preview, shorten
 from robot_kinematics.ros import conversions, parameters, runner
-from robot_kinematics.ros.qos import LATCHED, STREAM
-from robot_kinematics_msgs.msg import JointTorques
+from robot_kinematics.ros.parameters import Spec
+from robot_kinematics.ros.qos import LATCHED, STREAM, VOLATILE
+from robot_kinematics_msgs.msg import JointTorqueProfile, JointTorques
 from sensor_msgs.msg import JointState
-from std_msgs.msg import Header
 from trajectory_msgs.msg import JointTrajectory
 
 PAPER = ThreeLinkArm()
 PARAMETERS = {
-    'joint_names': (list(PAPER.joint_names), 'names of joints 1..3'),
-    'lengths': (list(PAPER.lengths), 'l1 (shoulder height), l2, l3, m'),
-    'masses': (list(PAPER.masses), 'point masses m1, m2, m3 at the link ends, kg'),
-    'actuator_inertias': (list(PAPER.actuator_inertias), 'Ia1, Ia2, Ia3, kg m^2'),
-    'gravity': (PAPER.gravity, 'gravity along -z, m/s^2'),
-    'playback_rate': (0.0, 'publishing pace: 0 as fast as possible, 1 real time, 2 twice as '
-                           'fast, ...'),
+    'joint_names': Spec(list(PAPER.joint_names), 'names of joints 1..3', read_only=True),
+    'lengths': Spec(list(PAPER.lengths), 'l1 (shoulder height), l2, l3, m'),
+    'masses': Spec(list(PAPER.masses), 'point masses m1, m2, m3 at the link ends, kg'),
+    'actuator_inertias': Spec(list(PAPER.actuator_inertias), 'Ia1, Ia2, Ia3, kg m^2'),
+    'gravity': Spec(PAPER.gravity, 'gravity along -z, m/s^2', 0.0, 100.0),
+    'playback_rate': Spec(1.0, 'pace of the joint_torques stream: 1 real time, 2 twice as '
+                               'fast, 0 every point at once', 0.0, 1000.0),
+    'max_points': Spec(100_000, 'largest accepted trajectory, points', 1, 10_000_000),
+    'max_name_length': Spec(256, 'longest accepted frame id or joint name, characters', 1,
+                            65_536),
+    'max_playback_duration': Spec(3600.0, 'longest accepted playback (duration / '
+                                          'playback_rate, and any wait for a future start), s',
+                                  0.001, 1e7),
 }
-PLAYBACK_TICK = 0.002
-"""Timer period of paced playback, s."""
+
+BURST = 1000
+"""Points published per timer tick when ``playback_rate`` is 0."""
+
+TICK_NS = (1_000_000, 100_000_000)
+"""Shortest and longest wait between playback ticks, ns."""
 
 
 def build_model(values: dict) -> dict:
-    """Build the arm and playback rate of a full parameter set; ValueError when they do not fit."""
+    """Build the arm and playback limits of a full parameter set; ValueError if they do not fit."""
+    joint_names = parameters.names(values['joint_names'], 'joint_names', 3,
+                                   values['max_name_length'])
     arm = ThreeLinkArm(lengths=parameters.floats(values['lengths'], 'lengths', 3),
                        masses=parameters.floats(values['masses'], 'masses', 3),
                        actuator_inertias=parameters.floats(values['actuator_inertias'],
                                                            'actuator_inertias', 3),
-                       gravity=values['gravity'], joint_names=tuple(values['joint_names']))
-    if not (math.isfinite(values['playback_rate']) and values['playback_rate'] >= 0.0):
-        raise ValueError(f'playback_rate must be a finite number >= 0, '
-                         f'got {values["playback_rate"]}')
-    return {'arm': arm, 'playback_rate': values['playback_rate']}
+                       gravity=values['gravity'], joint_names=joint_names)
+    return {'arm': arm, **{name: values[name] for name in (
+        'playback_rate', 'max_points', 'max_name_length', 'max_playback_duration')}}
 
 
 class DynamicsNode(Node):
-    """Turns each received trajectory into a stream of torque messages."""
+    """Turns each received trajectory into its torque profile and a stream of torque messages."""
 
     def __init__(self, **kwargs):
         super().__init__('dynamics_node', **kwargs)
-        self._model = build_model(parameters.declare(self, PARAMETERS))
-        parameters.guard(self, PARAMETERS, build_model, self._use)
+        values = parameters.declare(self, PARAMETERS)
+        self._model = build_model(values)
+        parameters.guard(self, PARAMETERS, build_model, self._use, values)
         self._torque_publisher = self.create_publisher(JointTorques, 'joint_torques', STREAM)
+        self._profile_publisher = self.create_publisher(JointTorqueProfile,
+                                                        'joint_torque_profile', LATCHED)
         self._term_publishers = {name: self.create_publisher(JointState, f'joint_torques/{name}',
                                                              STREAM) for name in TERM_NAMES}
-        self._queue, self._times, self._next, self._playback_start = [], np.zeros(0), 0, 0.0
-        self._timer = self.create_timer(PLAYBACK_TICK, self._play)
+        self._playback = None
+        self._timer = self.create_timer(TICK_NS[0] * 1e-9, self._play)
         self._timer.cancel()
-        self._subscription = self.create_subscription(JointTrajectory, 'joint_trajectory',
-                                                      self._on_trajectory, LATCHED)
+        # A transient-local subscription gets the latched trajectory of a publisher that was
+        # there first, a volatile one matches plain publishers too; what both receive (a
+        # transient-local publisher's) is taken once, by its publication's identity.
+        self._seen = deque(maxlen=32)
+        self._subscriptions = [
+            self.create_subscription(JointTrajectory, 'joint_trajectory', self._on_trajectory,
+                                     qos) for qos in (LATCHED, VOLATILE)]
+        runner.watch_namesakes(self)
 
     def _use(self, model: dict) -> None:
         self._model = model
         self.get_logger().info(f'dynamics parameters updated: {model}')
 
-    def _on_trajectory(self, trajectory: JointTrajectory) -> None:
+    def _on_trajectory(self, trajectory: JointTrajectory, info) -> None:
+        identity = (info['source_timestamp'], info['publication_sequence_number'])
+        if identity in self._seen:
+            return
+        self._seen.append(identity)
         try:
             self._accept(trajectory)
         except ValueError as error:
-            self.get_logger().warning(f'rejected a trajectory: {error}')
+            self.get_logger().warning(f'rejected a trajectory: {shorten(str(error), 500)}')
         except Exception as error:  # a subscription callback must not end the node
-            self.get_logger().error(f'failed on a trajectory: {error!r}')
+            if self.context.ok():
+                self.get_logger().error(f'failed on a trajectory: {shorten(repr(error), 500)}')
 
     def _accept(self, trajectory: JointTrajectory) -> None:
-        arm = self._model['arm']
-        times, q, qd, qdd, derived = conversions.trajectory_arrays(trajectory, arm.joint_names)
+        model = self._model
+        arm, rate = model['arm'], model['playback_rate']
+        frame_id = trajectory.header.frame_id
+        if len(frame_id) > model['max_name_length']:
+            raise ValueError(f'its frame_id has {len(frame_id)} characters, more than '
+                             f'max_name_length ({model["max_name_length"]}): {preview(frame_id)}')
+        time, q, qd, qdd, derived = conversions.trajectory_arrays(trajectory, arm.joint_names,
+                                                                  model['max_points'])
+        now = self.get_clock().now().nanoseconds
+        start = conversions.trajectory_start_ns(trajectory.header, now, float(time[-1]))
+        stamps = start + np.round(time * conversions.NANOSECONDS).astype(np.int64)
+        # Paced playback starts at the trajectory's start, or now if that has passed, so that
+        # in real time a point is never published before its stamp.
+        due = None if rate == 0.0 else max(start, now) + np.round(
+            time / rate * conversions.NANOSECONDS).astype(np.int64)
+        if due is not None and (due[-1] - now) * 1e-9 > model['max_playback_duration']:
+            raise ValueError(f'its playback would end {(due[-1] - now) * 1e-9:g} s from now, '
+                             f'later than max_playback_duration '
+                             f'({model["max_playback_duration"]:g} s)')
+        with np.errstate(all='ignore'):  # overflow is reported below, not as a warning
+            terms = joint_torque_terms(arm, q, qd, qdd)
+        if not np.isfinite(terms.total).all():
+            raise ValueError('its torques overflow (velocities or accelerations too large)')
         if derived:
             self.get_logger().info('the trajectory has no velocities and accelerations: derived '
                                    'them from the positions by finite differences')
-        header = trajectory.header
-        if header.stamp.sec == 0 and header.stamp.nanosec == 0:
-            header = Header(stamp=self.get_clock().now().to_msg(), frame_id=header.frame_id)
-        terms = joint_torque_terms(arm, q, qd, qdd)
-        if not np.isfinite(terms.total).all():
-            raise ValueError('its torques overflow (velocities or accelerations too large)')
-        messages = conversions.torque_messages(header, arm.joint_names, times, terms)
-        self._timer.cancel()
-        self._queue, self._next, self._times = messages, 0, times
-        self.get_logger().info(f'publishing the torques of a {len(times)}-point trajectory')
-        if self._model['playback_rate'] == 0.0:
-            self._publish_until(len(messages))
-        else:
-            self._playback_start = time.monotonic()
-            self._timer.reset()
+        names = list(arm.joint_names)
+        self._profile_publisher.publish(conversions.torque_profile_message(
+            start, frame_id, names, time, terms))
+        self._playback = {'frame_id': frame_id, 'names': names, 'terms': terms,
+                          'stamps': stamps, 'due': due, 'next': 0}
+        self.get_logger().info(f'publishing the torques of a {len(time)}-point trajectory')
+        self._timer.timer_period_ns = TICK_NS[0]
+        self._timer.reset()
 
     def _play(self) -> None:
-        elapsed = (time.monotonic() - self._playback_start) * self._model['playback_rate']
-        self._publish_until(int(np.searchsorted(self._times, elapsed, side='right')))
-        if self._next >= len(self._queue):
+        playback = self._playback
+        if playback is None:
             self._timer.cancel()
+            return
+        count, due = len(playback['stamps']), playback['due']
+        now = self.get_clock().now().nanoseconds
+        if due is None:
+            end = min(playback['next'] + BURST, count)
+        else:
+            end = int(np.searchsorted(due, now, side='right'))
+        self._publish(playback, end)
+        if playback['next'] >= count:
+            self._timer.cancel()
+            self._playback = None  # release the arrays
+        elif due is not None:
+            wait = int(due[playback['next']]) - now
+            self._timer.timer_period_ns = min(max(wait, TICK_NS[0]), TICK_NS[1])
 
-    def _publish_until(self, end: int) -> None:
+    def _publish(self, playback: dict, end: int) -> None:
         watched = {name: publisher for name, publisher in self._term_publishers.items()
                    if publisher.get_subscription_count()}
-        for message in self._queue[self._next:end]:
+        for k in range(playback['next'], end):
+            if not self.context.ok():
+                return
+            message = conversions.torque_message(int(playback['stamps'][k]),
+                                                 playback['frame_id'], playback['names'],
+                                                 playback['terms'], k)
             self._torque_publisher.publish(message)
             for name, publisher in watched.items():
                 publisher.publish(conversions.joint_state(message.header, message.joint_names,
                                                           efforts=getattr(message, name)))
-        self._next = max(self._next, end)
+            playback['next'] = k + 1
 
 
-def main(args=None):
-    """Run ``dynamics_node`` until shutdown."""
-    return runner.run(DynamicsNode, args=args)
+def main(args=None) -> int:
+    """Run ``dynamics_node`` until shutdown; return the exit status."""
+    return runner.run(DynamicsNode, args=args, program='dynamics_node')
 
 
 if __name__ == '__main__':
-    main()
+    raise SystemExit(main())

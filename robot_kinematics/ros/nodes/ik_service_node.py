@@ -14,36 +14,40 @@ import math
 from rclpy.node import Node
 from robot_kinematics.core.ik6 import rank_by_seed, solve_ik
 from robot_kinematics.core.models import SixLinkArm
-from robot_kinematics.core.validation import preview
+from robot_kinematics.core.validation import preview, shorten
 from robot_kinematics.ros import conversions, parameters, runner
+from robot_kinematics.ros.parameters import Spec
+from robot_kinematics.ros.qos import SERVICE
 from robot_kinematics_msgs.srv import SolveIK
 
 PARAMETERS = {
-    'base_frame': ('base_link', 'frame the requested poses must be in (REP 105)'),
-    'joint_names': ([f'joint_{i}' for i in range(1, 7)], 'names of joints 1..6'),
-    'l1': (SixLinkArm.l1, 'shoulder height above the base, m'),
-    'l2': (SixLinkArm.l2, 'upper arm length, m'),
-    'l3': (SixLinkArm.l3, 'forearm length, m'),
-    'l4': (SixLinkArm.l4, 'joint 4 to the wrist point, m'),
-    'le': (SixLinkArm.le, 'wrist point to the tool point, m'),
-    'joint_limits_enabled': (False, 'check lower_limits and upper_limits'),
-    'lower_limits': ([-math.pi] * 6, 'lower joint limits, rad'),
-    'upper_limits': ([math.pi] * 6, 'upper joint limits, rad'),
-    'wrap_angles': (True, 'wrap angles to (-pi, pi]; false keeps the raw branch values'),
+    'base_frame': Spec('base_link', 'frame the requested poses must be in (REP 105)'),
+    'joint_names': Spec([f'joint_{i}' for i in range(1, 7)], 'names of joints 1..6',
+                        read_only=True),
+    'l1': Spec(SixLinkArm.l1, 'shoulder height above the base, m', 0.0, 100.0),
+    'l2': Spec(SixLinkArm.l2, 'upper arm length, m (> 0)', 0.0, 100.0),
+    'l3': Spec(SixLinkArm.l3, 'forearm length, m (> 0)', 0.0, 100.0),
+    'l4': Spec(SixLinkArm.l4, 'joint 4 to the wrist point, m', 0.0, 100.0),
+    'le': Spec(SixLinkArm.le, 'wrist point to the tool point, m', 0.0, 100.0),
+    'joint_limits_enabled': Spec(False, 'check lower_limits and upper_limits'),
+    'lower_limits': Spec([-math.pi] * 6, 'lower joint limits, rad (6 values)'),
+    'upper_limits': Spec([math.pi] * 6, 'upper joint limits, rad (6 values)'),
+    'wrap_angles': Spec(True, 'wrap angles to (-pi, pi]; false keeps the raw branch values'),
+    'max_name_length': Spec(256, 'longest accepted frame id, characters', 1, 65_536),
 }
 
 
 def build_solver(values: dict) -> dict:
     """Build the arm and options of a full parameter set; ValueError when they do not fit."""
-    limits = {}
-    if values['joint_limits_enabled']:
-        limits = {'lower': parameters.floats(values['lower_limits'], 'lower_limits', 6),
-                  'upper': parameters.floats(values['upper_limits'], 'upper_limits', 6)}
-    if not values['base_frame']:
-        raise ValueError('base_frame must not be empty')
+    lower = parameters.floats(values['lower_limits'], 'lower_limits', 6)
+    upper = parameters.floats(values['upper_limits'], 'upper_limits', 6)
+    limits = {'lower': lower, 'upper': upper} if values['joint_limits_enabled'] else {}
+    frame = parameters.frame(values['base_frame'], 'base_frame', values['max_name_length'])
+    joint_names = parameters.names(values['joint_names'], 'joint_names', 6,
+                                   values['max_name_length'])
     arm = SixLinkArm(l1=values['l1'], l2=values['l2'], l3=values['l3'], l4=values['l4'],
-                     le=values['le'], joint_names=tuple(values['joint_names']), **limits)
-    return {'arm': arm, 'base_frame': values['base_frame'], 'wrap': values['wrap_angles']}
+                     le=values['le'], joint_names=joint_names, **limits)
+    return {'arm': arm, 'base_frame': frame, 'wrap': values['wrap_angles']}
 
 
 class IKServiceNode(Node):
@@ -51,9 +55,11 @@ class IKServiceNode(Node):
 
     def __init__(self, **kwargs):
         super().__init__('ik_service_node', **kwargs)
-        self._solver = build_solver(parameters.declare(self, PARAMETERS))
-        parameters.guard(self, PARAMETERS, build_solver, self._use)
-        self._service = self.create_service(SolveIK, 'solve_ik', self._solve)
+        values = parameters.declare(self, PARAMETERS)
+        self._solver = build_solver(values)
+        parameters.guard(self, PARAMETERS, build_solver, self._use, values)
+        self._service = self.create_service(SolveIK, 'solve_ik', self._solve, qos_profile=SERVICE)
+        runner.watch_namesakes(self)
 
     def _use(self, solver: dict) -> None:
         self._solver = solver
@@ -63,9 +69,9 @@ class IKServiceNode(Node):
         try:
             return self._answer(request, response)
         except Exception as error:  # the service must answer every request
-            self.get_logger().error(f'solve_ik failed: {error!r}')
+            self.get_logger().error(f'solve_ik failed: {shorten(repr(error), 300)}')
             response.success, response.error_code = False, SolveIK.Response.FAILURE
-            response.message = f'internal error: {error}'
+            response.message = f'internal error: {shorten(str(error), 300)}'
             return response
 
     def _answer(self, request, response):
@@ -97,10 +103,10 @@ class IKServiceNode(Node):
         return response
 
 
-def main(args=None):
-    """Run ``ik_service_node`` until shutdown."""
-    return runner.run(IKServiceNode, args=args)
+def main(args=None) -> int:
+    """Run ``ik_service_node`` until shutdown; return the exit status."""
+    return runner.run(IKServiceNode, args=args, program='ik_service_node')
 
 
 if __name__ == '__main__':
-    main()
+    raise SystemExit(main())
