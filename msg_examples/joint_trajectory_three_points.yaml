@@ -1,6 +1,5 @@
 # A short JointTrajectory for the dynamics node (rad, rad/s, rad/s^2, s):
-#   ros2 topic pub --once --qos-durability transient_local --qos-reliability reliable \
-#     /joint_trajectory trajectory_msgs/msg/JointTrajectory "$(cat joint_trajectory_three_points.yaml)"
+#   ros2 topic pub --once /joint_trajectory trajectory_msgs/msg/JointTrajectory "$(cat joint_trajectory_three_points.yaml)"
 joint_names: [joint_1, joint_2, joint_3]
 points:
   - {positions: [0.0, 0.8, -1.2], velocities: [0.0, 0.0, 0.0], accelerations: [0.5, 0.2, -0.1], time_from_start: {sec: 0, nanosec: 0}}

@@ -39,6 +39,21 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f'{self.prog}: error: {message}\n')
 
 
+LONGEST_WAIT = 86400.0
+"""Longest ``--timeout`` accepted, s."""
+
+
+def _seconds(text: str) -> float:
+    """Parse a wait in seconds: finite, > 0 and at most :data:`LONGEST_WAIT`."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'not a number: {text[:32]!r}') from None
+    if not 0.0 < value <= LONGEST_WAIT:
+        raise argparse.ArgumentTypeError(f'must be in (0, {LONGEST_WAIT:g}] s, got {text[:32]}')
+    return value
+
+
 def _joints(args, name: str, required: bool = True):
     """Joint angles in rad from ``--<name>`` (rad) or ``--<name>-deg``."""
     radians, degrees = getattr(args, name), getattr(args, f'{name}_deg')
@@ -192,7 +207,8 @@ def build_parser() -> argparse.ArgumentParser:
     ros_commands.add_parser('up', help='run the three nodes in one process; ROS arguments '
                             'follow --ros-args, e.g. --ros-args --params-file FILE')
     for sub in (solve, echo):
-        sub.add_argument('--timeout', type=float, default=10.0, help='seconds to wait')
+        sub.add_argument('--timeout', type=_seconds, default=10.0,
+                         help=f'seconds to wait, (0, {LONGEST_WAIT:g}]')
         sub.add_argument('--json', action='store_true', help='machine-readable output')
     return parser
 
@@ -206,8 +222,8 @@ def _ros(args):
                                             args.json)
         elif args.ros_command == 'echo-torques':
             result, status = commands.echo_torques(args.joint, args.count, args.timeout, args.json)
-        else:
-            result, status = None, commands.up(args.ros_arguments)
+        else:  # the runner prints its own one-line errors
+            sys.exit(commands.up(args.ros_arguments))
     except ros_client.Timeout as error:
         raise ValueError(str(error)) from None
     if status:

@@ -16,8 +16,7 @@ VENV = pathlib.Path(sys.prefix)
 
 @pytest.fixture(scope='module')
 def workspace(tmp_path_factory):
-    if shutil.which('colcon', path=str(VENV / 'bin')) is None:
-        pytest.skip('colcon is not installed in this environment')
+    assert shutil.which('colcon', path=str(VENV / 'bin')), 'colcon is in requirements.txt'
     workspace = tmp_path_factory.mktemp('ws')
     (workspace / 'src').mkdir()
     source = workspace / 'src' / 'robot_kinematics'

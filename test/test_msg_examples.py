@@ -6,9 +6,11 @@ import importlib
 import pathlib
 import re
 
+import numpy as np
 import pytest
-from robot_kinematics.ros import client as ros_client
-from robot_kinematics.ros.qos import LATCHED
+from robot_kinematics.ros import client as ros_client, conversions
+from robot_kinematics.ros.conversions import seconds_from_time
+from robot_kinematics.ros.qos import VOLATILE
 from robot_kinematics_msgs.srv import SolveIK
 from trajectory_msgs.msg import JointTrajectory
 import yaml
@@ -65,12 +67,14 @@ def test_solve_ik_examples(client_node, nodes, name, code):
 @pytest.mark.parametrize('name, words', [
     ('joint_trajectory_three_points.yaml', 'publishing the torques of a 3-point trajectory'),
     ('joint_trajectory_positions_only.yaml', 'derived them from the positions'),
-    ('joint_trajectory_unknown_joint.yaml', "rejected a trajectory: joints ['joint_1', 'joint_2', "
-                                            "'elbow']"),
+    ('joint_trajectory_unknown_joint.yaml', "unknown ['elbow']; missing ['joint_3']"),
 ])
 def test_joint_trajectory_examples(client_node, nodes, name, words):
+    """Published as plain ``ros2 topic pub`` does: reliable, volatile (no QoS flags)."""
     trajectory = message_from(JointTrajectory, yaml.safe_load((EXAMPLES / name).read_text()))
-    publisher = client_node.create_publisher(JointTrajectory, 'joint_trajectory', LATCHED)
+    profiles = ros_client.ProfileCollector(client_node)
+    publisher = client_node.create_publisher(JointTrajectory, 'joint_trajectory', VOLATILE)
+    times = [seconds_from_time(p.time_from_start) for p in trajectory.points]
     try:
         ros_client.wait_until(client_node, lambda: publisher.get_subscription_count() > 0, 20.0,
                               'the dynamics node to subscribe')
@@ -78,5 +82,15 @@ def test_joint_trajectory_examples(client_node, nodes, name, words):
         log = nodes['dynamics'].log_path
         ros_client.wait_until(client_node, lambda: words in log.read_text(), 20.0,
                               f'the dynamics node to log {words!r}')
+        if 'rejected' in words or 'unknown' in words:
+            return
+        ros_client.wait_until(client_node, lambda: any(
+            list(p.time_from_start) == pytest.approx(times) for p in profiles.profiles), 20.0,
+            'the torque profile of the example')
+        profile = next(p for p in profiles.profiles
+                       if list(p.time_from_start) == pytest.approx(times))
+        terms = conversions.profile_terms(profile)
+        assert terms['total'].shape == (len(times), 3) and np.isfinite(terms['total']).all()
     finally:
         client_node.destroy_publisher(publisher)
+        client_node.destroy_subscription(profiles.subscription)

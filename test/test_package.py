@@ -2,7 +2,9 @@
 # SPDX-License-Identifier: Apache-2.0
 """Package metadata and shipped parameters agree with the code."""
 
+import ast
 import json
+import os
 import pathlib
 import re
 import subprocess
@@ -57,3 +59,60 @@ def test_the_core_and_the_ros_free_cli_load_no_ros_package():
            or name.endswith(('_msgs', '_interfaces')) or name.startswith('rosidl')]
     assert ros == [], ros
     assert 'numpy' in loaded  # the probe does see what was imported
+
+
+def imported_packages(folder: pathlib.Path) -> set[str]:
+    """Collect the top-level names the ``.py`` files under ``folder`` import, from their AST."""
+    names = set()
+    for path in folder.rglob('*.py'):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                names.update(alias.name.split('.')[0] for alias in node.names)
+            elif isinstance(node, ast.ImportFrom) and node.level == 0:
+                names.add(node.module.split('.')[0])
+    return names
+
+
+def test_every_imported_ros_package_is_declared():
+    index = pathlib.Path(sys.prefix) / 'share' / 'ament_index' / 'resource_index' / 'packages'
+    ros_packages = {path.name for path in index.iterdir()} - {'robot_kinematics'}
+    manifest = ET.parse(ROOT / 'package.xml').getroot()
+    runtime = {e.text for e in manifest.iter('exec_depend')}
+    testing = runtime | {e.text for e in manifest.iter('test_depend')}
+    # launch and launch_ros are not on PyPI, so the index here cannot list them.
+    runtime_imports = imported_packages(ROOT / 'robot_kinematics') | imported_packages(
+        ROOT / 'launch')
+    assert (runtime_imports & ros_packages) - runtime == set()
+    assert {'launch', 'launch_ros'} <= runtime
+    assert (imported_packages(ROOT / 'test') & ros_packages) - testing == set()
+    assert 'python3-hypothesis' in testing
+
+
+def test_the_venv_is_an_ament_prefix_for_both_packages():
+    """Check what ``ros2 pkg prefix``, ``ros2 run``, ``ros2 launch`` need of ``.venv``."""
+    prefix = pathlib.Path(sys.prefix)
+    for package in ('robot_kinematics', 'robot_kinematics_msgs'):
+        assert (prefix / 'share' / 'ament_index' / 'resource_index' / 'packages'
+                / package).is_file(), package
+        assert (prefix / 'share' / package / 'package.xml').is_file(), package
+    share = prefix / 'share' / 'robot_kinematics'
+    for data in ('config/robot_kinematics.yaml', 'launch/robot_kinematics.launch.py',
+                 'msg_examples/solve_ik_table1.yaml'):
+        assert (share / data).is_file(), data
+    lib = prefix / 'lib' / 'robot_kinematics'
+    for executable in ('ik_service_node', 'trajectory_node', 'dynamics_node', 'robot-kinematics'):
+        assert (lib / executable).is_file() and os.access(lib / executable, os.X_OK), executable
+    done = subprocess.run([str(lib / 'robot-kinematics'), 'fk', '--joints', '0', '0', '0', '0',
+                           '0', '0', '--json'], capture_output=True, text=True, check=True)
+    assert json.loads(done.stdout)['position_m'] == [0.6, 0.1, 0.35]
+    from ament_index_python.packages import get_package_prefix, get_package_share_directory
+    env_prefix = os.environ.get('AMENT_PREFIX_PATH')
+    os.environ['AMENT_PREFIX_PATH'] = str(prefix)
+    try:
+        assert get_package_prefix('robot_kinematics') == str(prefix)
+        assert pathlib.Path(get_package_share_directory('robot_kinematics')) == share
+    finally:
+        if env_prefix is None:
+            del os.environ['AMENT_PREFIX_PATH']
+        else:
+            os.environ['AMENT_PREFIX_PATH'] = env_prefix

@@ -49,10 +49,24 @@ def test_ros_solve_reports_a_refusal_with_its_reason(all_in_one):
     assert "frame 'world'" in done.stderr and 'Traceback' not in done.stderr
 
 
-def test_ros_echo_torques_prints_rows(all_in_one):
-    done = run('ros', 'echo-torques', '--count', '3', '--json', '--timeout', '30', env=all_in_one)
-    assert done.returncode == 0, done.stderr
-    rows = [json.loads(line) for line in done.stdout.splitlines()]
+def test_ros_echo_torques_prints_rows(client_node, all_in_one):
+    from robot_kinematics.ros import client as ros_client
+    echo = subprocess.Popen([sys.executable, '-m', 'robot_kinematics', 'ros', 'echo-torques',
+                             '--count', '3', '--json', '--timeout', '30'], env=all_in_one,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    try:
+        # The stream is live: start a move once the echo listens.
+        ros_client.wait_until(client_node, lambda: client_node.count_subscribers(
+            '/joint_torques') > 0, 30.0, 'the echo to subscribe')
+        for speed in (0.6, 0.5):
+            assert ros_client.set_parameters_atomically(client_node, 'trajectory_node',
+                                                        {'peak_speed': speed}).successful
+        stdout, stderr = echo.communicate(timeout=30)
+    finally:
+        processes.stop(echo)
+    assert echo.returncode == 0, stderr
+    rows = [json.loads(line) for line in stdout.splitlines()]
     assert len(rows) == 3 and rows[0]['joint_names'] == ['joint_1', 'joint_2', 'joint_3']
     for row in rows:
         terms = ('effective_inertia', 'coupling_inertia', 'actuator_inertia', 'centripetal',

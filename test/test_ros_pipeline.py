@@ -1,23 +1,34 @@
 # Copyright 2026 The robot_kinematics authors
 # SPDX-License-Identifier: Apache-2.0
-"""trajectory_node -> dynamics_node over real Fast DDS, in separate processes."""
+"""
+trajectory_node -> dynamics_node over real Fast DDS, in separate processes.
+
+Every test publishes or asks for what it checks and identifies it by its own
+stamp, so each passes alone and in any order.
+"""
 
 import time
 
+from builtin_interfaces.msg import Duration
 import numpy as np
 import pytest
-
+from rcl_interfaces.msg import ParameterType
+from rclpy.duration import Duration as RclpyDuration
 from robot_kinematics import paper
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.trajectory import straight_line
 from robot_kinematics.ros import client as ros_client
-from robot_kinematics.ros.conversions import duration_from_seconds
-from robot_kinematics.ros.qos import LATCHED, STREAM
+from robot_kinematics.ros.conversions import (duration_from_seconds, nanoseconds,
+                                              profile_terms, time_from_nanoseconds)
+from robot_kinematics.ros.qos import LATCHED, STREAM, VOLATILE
+from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 ARM = ThreeLinkArm()
+NAMES = ['joint_1', 'joint_2', 'joint_3']
+TIMEOUT = 20.0
 
 
 @pytest.fixture(scope='module')
@@ -26,62 +37,353 @@ def pipeline(launch):
 
 
 @pytest.fixture(scope='module')
+def profiles(client_node, pipeline):
+    return ros_client.ProfileCollector(client_node)
+
+
+@pytest.fixture
 def trajectories(client_node, pipeline):
+    """Every trajectory_node publication from now on (the latched one first)."""
     received = []
-    client_node.create_subscription(JointTrajectory, 'joint_trajectory', received.append, LATCHED)
-    ros_client.wait_until(client_node, lambda: received, 20.0, 'the latched trajectory')
-    return received
+    subscription = client_node.create_subscription(JointTrajectory, 'joint_trajectory',
+                                                   received.append, LATCHED)
+    ros_client.wait_until(client_node, lambda: received, TIMEOUT, 'the latched trajectory')
+    yield received
+    client_node.destroy_subscription(subscription)
 
 
-@pytest.fixture(scope='module')
-def torques(client_node, pipeline):
-    collector = ros_client.TorqueCollector(client_node)
-    collector.wait_for_publisher(20.0)
-    return collector
+def expected_move(speed, period=0.01):
+    return straight_line(ARM, paper.LINE_START, paper.LINE_END, speed, period)
 
 
-def expected_move(speed):
-    return straight_line(ARM, paper.LINE_START, paper.LINE_END, speed, 0.01)
+def assert_profile_is_the_core_breakdown(profile, q, qd, qdd, time_s):
+    expected = joint_torque_terms(ARM, q, qd, qdd)
+    received = profile_terms(profile)
+    assert list(profile.joint_names) == NAMES
+    np.testing.assert_allclose(profile.time_from_start, time_s, rtol=0, atol=1e-9)
+    for name in TERM_NAMES:
+        np.testing.assert_allclose(received[name], getattr(expected, name), rtol=0, atol=1e-12,
+                                   err_msg=name)
+    np.testing.assert_allclose(received['total'], expected.total, rtol=0, atol=1e-12)
 
 
-def test_published_trajectory_is_the_core_move(trajectories):
-    message = trajectories[-1]
-    move = expected_move(0.5)
-    assert list(message.joint_names) == ['joint_1', 'joint_2', 'joint_3']
-    assert len(message.points) == len(move.time)
+def point(k, **fields):
+    values = {'positions': [0.1, 0.2, -0.3], 'velocities': [0.0] * 3,
+              'accelerations': [0.0] * 3, 'time_from_start': duration_from_seconds(0.1 * k)}
+    values.update(fields)
+    return JointTrajectoryPoint(**values)
+
+
+def trajectory(node=None, names=NAMES, points=None, stamp_ns=None):
+    """Build a small trajectory stamped now (or at ``stamp_ns``): its profile is told apart."""
+    points = [point(k) for k in range(3)] if points is None else points
+    message = JointTrajectory(joint_names=list(names), points=points)
+    if stamp_ns is not None:
+        message.header.stamp = time_from_nanoseconds(stamp_ns)
+    elif node is not None:
+        message.header.stamp = node.get_clock().now().to_msg()
+    return message
+
+
+def publish(node, message, qos=VOLATILE, topic='/joint_trajectory'):
+    """Publish once every subscriber of ``topic`` this QoS can reach is matched."""
+    publisher = node.create_publisher(JointTrajectory, topic, qos)
+
+    def reachable():
+        return sum(1 for info in node.get_subscriptions_info_by_topic(topic)
+                   if qos.durability == LATCHED.durability
+                   or info.qos_profile.durability == VOLATILE.durability)
+
+    try:
+        ros_client.wait_until(node, lambda: publisher.get_subscription_count() >= max(
+            reachable(), 1), TIMEOUT, f'the subscribers of {topic} to match')
+        publisher.publish(message)
+        assert publisher.wait_for_all_acked(RclpyDuration(seconds=TIMEOUT))
+    finally:
+        node.destroy_publisher(publisher)  # a transient-local history dies with its publisher
+
+
+def prime(node, subscription, topic='/joint_trajectory'):
+    """
+    Wait until the dynamics node's stream reaches ``subscription`` (its writer matched it too).
+
+    Each side sees the match at its own moment; a probe trajectory whose point
+    arrives proves the publisher's side has.
+    """
+    received = []
+    callback = subscription.callback
+    subscription.callback = lambda message: (received.append(message), callback(message))
+    try:
+        ros_client.wait_until(node, lambda: subscription.get_publisher_count() > 0, TIMEOUT,
+                              f'a publisher on {subscription.topic_name}')
+        for _ in range(40):
+            publish(node, trajectory(points=[point(0)]), topic=topic)  # stamped on receipt
+            try:
+                ros_client.wait_until(node, lambda: received, 0.5, 'the probe point')
+                return
+            except ros_client.Timeout:
+                continue
+        raise ros_client.Timeout(f'the stream never reached {subscription.topic_name}')
+    finally:
+        subscription.callback = callback
+
+
+def log_lines(process, words):
+    return [line for line in process.log_path.read_text().splitlines() if words in line]
+
+
+def test_published_trajectory_is_the_core_move(client_node, pipeline):
+    received = []
+    probe = client_node.create_subscription(JointTrajectory, 'joint_trajectory',
+                                            received.append, LATCHED)
+    try:
+        ros_client.set_parameters_atomically(client_node, 'trajectory_node',
+                                             {'peak_speed': 0.5, 'period': 0.01})
+        move = expected_move(0.5)
+        ros_client.wait_until(client_node, lambda: received and len(received[-1].points) == len(
+            move.time), TIMEOUT, 'the 0.5 m/s trajectory')
+    finally:
+        client_node.destroy_subscription(probe)
+    message = received[-1]
+    assert list(message.joint_names) == NAMES
     for field, values in (('positions', move.q), ('velocities', move.qd),
                           ('accelerations', move.qdd)):
-        received = np.array([getattr(p, field) for p in message.points])
-        np.testing.assert_allclose(received, values, rtol=0, atol=1e-15)
+        np.testing.assert_allclose([getattr(p, field) for p in message.points], values,
+                                   rtol=0, atol=1e-15)
 
 
-def test_speed_change_drives_the_dynamics_node_end_to_end(client_node, trajectories, torques):
-    count = len(trajectories)
-    results = ros_client.set_parameters(client_node, 'trajectory_node', {'peak_speed': 1.0})
-    assert results[0].successful
-    ros_client.wait_until(client_node, lambda: len(trajectories) > count, 20.0,
-                          'the 1.0 m/s trajectory')
-    move = expected_move(1.0)
-    assert len(trajectories[-1].points) == len(move.time)
-    received = torques.for_trajectory(trajectories[-1], 20.0)
+def test_speed_change_drives_the_dynamics_node_end_to_end(client_node, trajectories, profiles):
+    for speed in (1.0, 0.5):
+        result = ros_client.set_parameters_atomically(client_node, 'trajectory_node',
+                                                      {'peak_speed': speed})
+        assert result.successful, result.reason
+        move = expected_move(speed)
+        ros_client.wait_until(client_node, lambda: len(trajectories[-1].points) == len(
+            move.time), TIMEOUT, f'the {speed} m/s trajectory')
+        profile = profiles.for_trajectory(trajectories[-1], TIMEOUT)
+        assert_profile_is_the_core_breakdown(profile, move.q, move.qd, move.qdd, move.time)
+        assert nanoseconds(profile.header.stamp) == nanoseconds(trajectories[-1].header.stamp)
+
+
+def test_a_default_qos_publisher_feeds_the_dynamics_node(client_node, profiles):
+    """Reliable and volatile: plain ``ros2 topic pub``, rclcpp and rclpy defaults, MoveIt."""
+    sent = trajectory(client_node, points=[point(k, accelerations=[0.5, -0.2, 0.1])
+                                           for k in range(4)])
+    publish(client_node, sent, VOLATILE)
+    profile = profiles.for_trajectory(sent, TIMEOUT)
+    q = np.tile([0.1, 0.2, -0.3], (4, 1))
+    assert_profile_is_the_core_breakdown(profile, q, np.zeros((4, 3)),
+                                         np.tile([0.5, -0.2, 0.1], (4, 1)), 0.1 * np.arange(4))
+
+
+def test_the_profile_holds_exactly_the_current_trajectory(client_node, profiles):
+    first = trajectory(client_node, points=[point(k) for k in range(5)])
+    publish(client_node, first)
+    profiles.for_trajectory(first, TIMEOUT)
+    second = trajectory(client_node, points=[point(k, velocities=[0.3, 0.0, -0.2])
+                                             for k in range(2)])
+    publish(client_node, second)
+    profiles.for_trajectory(second, TIMEOUT)
+    # A late subscriber of the latched profile gets the current trajectory's and nothing older.
+    late = ros_client.ProfileCollector(client_node)
+    try:
+        latest = late.for_trajectory(second, TIMEOUT)
+        assert len(late.profiles) == 1 and len(latest.time_from_start) == 2
+        assert_profile_is_the_core_breakdown(latest, np.tile([0.1, 0.2, -0.3], (2, 1)),
+                                             np.tile([0.3, 0.0, -0.2], (2, 1)), np.zeros((2, 3)),
+                                             [0.0, 0.1])
+    finally:
+        client_node.destroy_subscription(late.subscription)
+
+
+def test_a_late_dynamics_node_gets_the_latched_trajectory_once(client_node, launch,
+                                                               trajectories):
+    late = launch('dynamics_node', '-r', '__ns:=/late', '-r',
+                  'joint_trajectory:=/joint_trajectory', alias='late_dynamics')
+    late_profiles = ros_client.ProfileCollector(client_node, '/late/joint_torque_profile')
+    try:
+        late_profiles.for_trajectory(trajectories[-1], 30.0)
+        # Both of its subscriptions match the transient-local publisher; give the second
+        # delivery as long as the first took to be taken, and check it was dropped.
+        deadline = time.monotonic() + 1.0
+        while time.monotonic() < deadline:
+            ros_client.executor_for(client_node).spin_once(timeout_sec=0.05)
+        assert len(log_lines(late, 'publishing the torques')) == 1
+        assert len(late_profiles.profiles) == 1
+    finally:
+        client_node.destroy_subscription(late_profiles.subscription)
+
+
+def test_a_late_stream_subscriber_gets_nothing_from_a_superseded_trajectory(
+        client_node, pipeline):
+    assert ros_client.set_parameters_atomically(client_node, 'dynamics_node',
+                                                {'playback_rate': 0.0}).successful
+    try:
+        early = ros_client.TorqueCollector(client_node)
+        prime(client_node, early.subscription)
+        superseded = trajectory(client_node, points=[point(k) for k in range(50)])
+        publish(client_node, superseded)
+        wanted = ros_client.point_stamps(superseded)
+        ros_client.wait_until(client_node, lambda: wanted <= {
+            nanoseconds(m.header.stamp) for m in early.messages}, TIMEOUT,
+            'the whole stream of the superseded trajectory')
+        client_node.destroy_subscription(early.subscription)
+        late = ros_client.TorqueCollector(client_node)
+        prime(client_node, late.subscription)
+        superseded_stamps = ros_client.point_stamps(superseded)
+        assert not superseded_stamps & {nanoseconds(m.header.stamp) for m in late.messages}
+        late.messages.clear()
+        current = trajectory(client_node, points=[point(k) for k in range(7)])
+        publish(client_node, current)
+        late.wait_for(7, TIMEOUT)
+        stamps = {nanoseconds(m.header.stamp) for m in late.messages}
+        assert stamps == ros_client.point_stamps(current)
+    finally:
+        ros_client.set_parameters_atomically(client_node, 'dynamics_node',
+                                             {'playback_rate': 1.0})
+
+
+def publication_times(node, collector) -> dict:
+    """Record, by stamp, when the dynamics node published each stream message (its clock, ns)."""
+    published = {}
+
+    def receive(message, info):
+        published[nanoseconds(message.header.stamp)] = info['source_timestamp']
+    collector.subscription.callback = receive
+    return published
+
+
+def test_real_time_stream_is_never_stamped_ahead_of_its_publication(client_node, pipeline):
+    stream = ros_client.TorqueCollector(client_node)
+    try:
+        prime(client_node, stream.subscription)
+        published = publication_times(client_node, stream)
+        sent = trajectory(client_node, points=[point(k, time_from_start=duration_from_seconds(
+            0.05 * k)) for k in range(20)])
+        publish(client_node, sent)
+        wanted = ros_client.point_stamps(sent)
+        ros_client.wait_until(client_node, lambda: wanted <= set(published), TIMEOUT,
+                              'the real-time stream')
+    finally:
+        client_node.destroy_subscription(stream.subscription)
+    assert all(published[stamp] >= stamp for stamp in wanted)
+    spread = (max(published[s] for s in wanted) - min(published[s] for s in wanted)) * 1e-9
+    assert 0.9 <= spread < 0.95 + 0.2  # paced over the trajectory's 0.95 s (the first late)
+
+
+def test_term_topics_carry_the_terms_in_effort(client_node, pipeline):
+    gravity = []
+    subscription = client_node.create_subscription(JointState, 'joint_torques/gravity',
+                                                   gravity.append, STREAM)
+    try:
+        prime(client_node, subscription)
+        positions = [[0.1 * k, 0.2, -0.3 + 0.05 * k] for k in range(5)]
+        sent = trajectory(client_node, points=[point(k, positions=positions[k],
+                                                     time_from_start=duration_from_seconds(
+                                                         0.01 * k)) for k in range(5)])
+        publish(client_node, sent)
+        wanted = ros_client.point_stamps(sent)
+        ros_client.wait_until(client_node, lambda: wanted <= {
+            nanoseconds(m.header.stamp) for m in gravity}, TIMEOUT, 'the gravity messages')
+    finally:
+        client_node.destroy_subscription(subscription)
+    received = sorted((m for m in gravity if nanoseconds(m.header.stamp) in wanted),
+                      key=lambda m: nanoseconds(m.header.stamp))
+    expected = joint_torque_terms(ARM, positions, np.zeros((5, 3)), np.zeros((5, 3))).gravity
+    np.testing.assert_allclose([m.effort for m in received], expected, rtol=0, atol=1e-12)
+
+
+BAD_TRAJECTORIES = [
+    ({'names': ('joint_1', 'joint_2', 'elbow')}, "unknown ['elbow']; missing ['joint_3']"),
+    ({'names': ('joint_1', 'joint_2', 'joint_2')}, "repeated ['joint_2']"),
+    ({'names': ('joint_1', 'joint_2')}, 'names 2 joints'),
+    ({'names': [f'j{k}' for k in range(1000)]}, 'names 1000 joints'),
+    ({'points': []}, 'no points'),
+    ({'points': [point(0, positions=[0.1, 0.2])]}, 'point 0 has 2 positions'),
+    ({'points': [point(0), point(1, velocities=[0.0])]}, 'point 1 has 1 velocities'),
+    ({'points': [point(k, positions=[0.1, float('nan'), 0.3]) for k in range(3)]},
+     'point 0 has NaN or infinite positions'),
+    ({'points': [point(0), point(1), point(1)]}, 'point 2 is at 0.1 s'),
+    ({'points': [point(0, time_from_start=duration_from_seconds(0.0)),
+                 point(1, time_from_start=Duration(sec=-1, nanosec=0))]},
+     'negative time_from_start'),
+    ({'points': [point(0), point(1, velocities=[], accelerations=[])]},
+     'some points have velocities'),
+    ({'points': [point(k, velocities=[1e200] * 3) for k in range(3)]}, 'torques overflow'),
+    ({'stamp_ns': (2 ** 31 - 1) * 1_000_000_000, 'points': [point(0), point(10)]},
+     'beyond the int32 seconds'),
+]
+
+
+@pytest.mark.parametrize('fields, words', BAD_TRAJECTORIES)
+def test_bad_trajectories_are_rejected_with_a_logged_reason(client_node, pipeline, profiles,
+                                                            fields, words):
+    dynamics = pipeline['dynamics']
+    logged = len(log_lines(dynamics, 'rejected a trajectory'))
+    sent = trajectory(client_node, **fields)
+    publish(client_node, sent)
+    ros_client.wait_until(client_node, lambda: len(log_lines(
+        dynamics, 'rejected a trajectory')) > logged, TIMEOUT, 'the logged rejection')
+    line = log_lines(dynamics, 'rejected a trajectory')[-1]
+    assert words in line
+    assert len(line) < 700  # a bounded prefix of the input, whatever its size
+    assert not any(nanoseconds(p.header.stamp) == nanoseconds(sent.header.stamp)
+                   for p in profiles.profiles)
+    assert dynamics.poll() is None
+
+
+def test_an_oversized_frame_id_is_rejected_with_a_short_message(client_node, pipeline):
+    dynamics = pipeline['dynamics']
+    logged = len(log_lines(dynamics, 'rejected a trajectory'))
+    sent = trajectory(client_node)
+    sent.header.frame_id = 'f' * 1_000_000
+    publish(client_node, sent)
+    ros_client.wait_until(client_node, lambda: len(log_lines(
+        dynamics, 'rejected a trajectory')) > logged, TIMEOUT, 'the rejection')
+    line = log_lines(dynamics, 'rejected a trajectory')[-1]
+    assert 'max_name_length (256)' in line and len(line) < 700
+
+
+def test_missing_rates_are_derived_from_the_positions(client_node, pipeline, profiles):
+    move = expected_move(0.5)
+    points = [point(k, positions=q, velocities=[], accelerations=[],
+                    time_from_start=duration_from_seconds(t))
+              for k, (t, q) in enumerate(zip(move.time, move.q.tolist()))]
+    sent = trajectory(client_node, points=points)
+    publish(client_node, sent)
+    received = profile_terms(profiles.for_trajectory(sent, TIMEOUT))
     expected = joint_torque_terms(ARM, move.q, move.qd, move.qdd)
-    for name in TERM_NAMES:
-        np.testing.assert_allclose(np.array([getattr(m, name) for m in received]),
-                                   getattr(expected, name), rtol=0, atol=1e-12, err_msg=name)
-    np.testing.assert_allclose(np.array([m.total for m in received]), expected.total,
-                               rtol=0, atol=1e-12)
-    start = trajectories[-1].header.stamp
-    stamps = [(m.header.stamp.sec - start.sec) + (m.header.stamp.nanosec - start.nanosec) * 1e-9
-              for m in received]
-    np.testing.assert_allclose(stamps, move.time, atol=1e-9)
+    np.testing.assert_allclose(received['gravity'], expected.gravity, atol=1e-12)
+    # Second-order differences of a 10 ms sampling of the quintic: 0.013 N m off at most
+    # inside; rates 1 % off would already be 0.4 N m off.
+    assert np.abs(received['total'] - expected.total)[2:-2].max() < 0.03
+    assert log_lines(pipeline['dynamics'], 'derived them from the positions')
+
+
+def test_tool_path_follows_the_straight_line(client_node, pipeline, trajectories):
+    from nav_msgs.msg import Path
+    paths = []
+    subscription = client_node.create_subscription(Path, 'tool_path', paths.append, LATCHED)
+    try:
+        ros_client.wait_until(client_node, lambda: paths, TIMEOUT, 'the latched tool path')
+    finally:
+        client_node.destroy_subscription(subscription)
+    positions = np.array([[p.pose.position.x, p.pose.position.y, p.pose.position.z]
+                          for p in paths[-1].poses])
+    speed = 0.5 if len(positions) == len(expected_move(0.5).time) else 1.0
+    np.testing.assert_allclose(positions, expected_move(speed).position, atol=1e-15)
+    assert paths[-1].header.frame_id == 'base_link'
 
 
 @pytest.mark.parametrize('change, words', [
     ({'peak_speed': 0.0}, 'peak_speed'),
     ({'peak_speed': -1.0}, 'peak_speed'),
+    ({'peak_speed': 1e-300}, 'peak_speed'),
+    ({'period': 1e-6}, 'max_samples (100000)'),
     ({'end': [0.4, 0.25, 0.9]}, 'leaves the usable workspace'),
     ({'end': list(paper.LINE_START)}, 'differ'),
     ({'profile': 'sine'}, 'profile'),
+    ({'base_frame': ''}, 'base_frame'),
 ])
 def test_invalid_parameter_is_rejected_and_the_old_trajectory_kept(client_node, trajectories,
                                                                    change, words):
@@ -92,130 +394,75 @@ def test_invalid_parameter_is_rejected_and_the_old_trajectory_kept(client_node, 
     probe = client_node.create_subscription(JointTrajectory, 'joint_trajectory', late.append,
                                             LATCHED)
     try:
-        ros_client.wait_until(client_node, lambda: late, 20.0, 'the latched trajectory')
+        ros_client.wait_until(client_node, lambda: late, TIMEOUT, 'the latched trajectory')
         assert late[-1].header.stamp == last.header.stamp
     finally:
         client_node.destroy_subscription(probe)
 
 
-def test_late_dynamics_node_still_gets_the_trajectory(client_node, launch, trajectories):
-    late = launch('dynamics_node', '-r', '__ns:=/late',
-                  '-r', 'joint_trajectory:=/joint_trajectory', alias='late_dynamics')
-    n_points = len(trajectories[-1].points)
-    words = f'publishing the torques of a {n_points}-point trajectory'
-    ros_client.wait_until(client_node, lambda: words in late.log_path.read_text(), 30.0,
-                          'the late dynamics node to receive the latched trajectory')
+def current_values(node, target):
+    client = ros_client._parameter_client(node, target, TIMEOUT)
+    names = ['base_frame', 'lengths', 'start', 'end', 'peak_speed', 'profile', 'period',
+             'elbow', 'max_samples', 'max_name_length']
+    future = client.get_parameters(names)
+    ros_client.wait_until(node, future.done, TIMEOUT, 'the parameters')
+    values = {}
+    for name, value in zip(names, future.result().values):
+        values[name] = {ParameterType.PARAMETER_STRING: value.string_value,
+                        ParameterType.PARAMETER_DOUBLE: value.double_value,
+                        ParameterType.PARAMETER_INTEGER: value.integer_value,
+                        ParameterType.PARAMETER_DOUBLE_ARRAY: list(value.double_array_value),
+                        }[value.type]
+    return values
 
 
-def test_term_topics_carry_the_terms_in_effort(client_node, trajectories):
-    gravity = []
-    client_node.create_subscription(JointState, 'joint_torques/gravity', gravity.append, STREAM)
-    ros_client.wait_until(client_node, lambda: client_node.count_publishers(
-        'joint_torques/gravity') > 0, 20.0, 'the gravity topic')
-    count = len(trajectories)
-    results = ros_client.set_parameters(client_node, 'trajectory_node', {'peak_speed': 0.5})
-    assert results[0].successful
-    ros_client.wait_until(client_node, lambda: len(trajectories) > count, 20.0,
-                          'the 0.5 m/s trajectory')
-    wanted = ros_client.point_stamps(trajectories[-1])
-    move = expected_move(0.5)
-
-    def this_move():
-        return [m for m in gravity if ros_client.nanoseconds(m.header.stamp) in wanted]
-    ros_client.wait_until(client_node, lambda: len(this_move()) >= len(move.time), 20.0,
-                          'gravity messages of the new move')
-    expected = joint_torque_terms(ARM, move.q, move.qd, move.qdd).gravity
-    np.testing.assert_allclose([m.effort for m in this_move()], expected, rtol=0, atol=1e-12)
+def count_after(node, trajectories, seen, wait=2.0):
+    """Spin for ``wait`` s (the rebuild runs right after the request); count new trajectories."""
+    deadline = time.monotonic() + wait
+    while time.monotonic() < deadline:
+        ros_client.executor_for(node).spin_once(timeout_sec=0.05)
+    return len(trajectories) - seen
 
 
-def publish_trajectory(node, trajectory):
-    publisher = node.create_publisher(JointTrajectory, 'joint_trajectory', LATCHED)
-    ros_client.wait_until(node, lambda: publisher.get_subscription_count() >= 2, 20.0,
-                          'the dynamics nodes to subscribe')
-    publisher.publish(trajectory)
-    return publisher
+def test_an_unchanged_parameter_load_republishes_nothing(client_node, trajectories):
+    values = current_values(client_node, 'trajectory_node')
+    seen = len(trajectories)
+    results = ros_client.set_parameters(client_node, 'trajectory_node', values)  # as a load
+    assert all(result.successful for result in results)
+    assert count_after(client_node, trajectories, seen) == 0
 
 
-def point(k, **fields):
-    values = {'positions': [0.1, 0.2, -0.3], 'velocities': [0.0] * 3,
-              'accelerations': [0.0] * 3, 'time_from_start': duration_from_seconds(0.1 * k)}
-    values.update(fields)
-    return JointTrajectoryPoint(**values)
-
-
-def trajectory(names=('joint_1', 'joint_2', 'joint_3'), points=None):
-    points = [point(k) for k in range(3)] if points is None else points
-    return JointTrajectory(joint_names=list(names), points=points)
-
-
-BAD_TRAJECTORIES = [
-    (trajectory(names=('joint_1', 'joint_2', 'elbow')), "['joint_1', 'joint_2', 'elbow'] are not"),
-    (trajectory(names=('joint_1', 'joint_2')), "['joint_1', 'joint_2'] are not"),
-    (trajectory(points=[]), 'no points'),
-    (trajectory(points=[point(0, positions=[0.1, 0.2])]), 'point 0 has 2 positions'),
-    (trajectory(points=[point(0), point(1, velocities=[0.0])]), 'point 1 has 1 velocities'),
-    (trajectory(points=[point(k, positions=[0.1, float('nan'), 0.3]) for k in range(3)]),
-     'point 0 has NaN or infinite positions'),
-    (trajectory(points=[point(0), point(1), point(1)]), 'point 2 is at 0.1 s'),
-    (trajectory(points=[point(0), point(1, velocities=[], accelerations=[])]),
-     'some points have velocities'),
-    (trajectory(points=[point(k, velocities=[1e200] * 3) for k in range(3)]),
-     'torques overflow'),
-]
-
-
-def rejections(process):
-    return [line for line in process.log_path.read_text().splitlines()
-            if 'rejected a trajectory' in line]
-
-
-@pytest.mark.parametrize('bad, words', BAD_TRAJECTORIES)
-def test_bad_trajectories_are_rejected_with_a_logged_reason(client_node, pipeline, torques, bad,
-                                                            words):
-    dynamics = pipeline['dynamics']
-    count, logged = len(torques.messages), len(rejections(dynamics))
-    publisher = publish_trajectory(client_node, bad)
+def test_a_ten_parameter_load_republishes_once(client_node, trajectories):
+    values = current_values(client_node, 'trajectory_node')
+    changed = dict(values, peak_speed=0.7 if values['peak_speed'] != 0.7 else 0.6,
+                   period=0.02 if values['period'] != 0.02 else 0.01)
+    seen = len(trajectories)
+    results = ros_client.set_parameters(client_node, 'trajectory_node', changed)
     try:
-        ros_client.wait_until(client_node, lambda: len(rejections(dynamics)) > logged, 20.0,
-                              'the dynamics node to log a rejection')
+        assert len(results) == 10 and all(result.successful for result in results)
+        assert count_after(client_node, trajectories, seen) == 1
+        expected = straight_line(ARM, paper.LINE_START, paper.LINE_END, changed['peak_speed'],
+                                 changed['period'])
+        assert len(trajectories[-1].points) == len(expected.time)
     finally:
-        client_node.destroy_publisher(publisher)
-    assert words in rejections(dynamics)[-1]
-    assert len(torques.messages) == count
-    assert dynamics.poll() is None
+        ros_client.set_parameters_atomically(client_node, 'trajectory_node', values)
 
 
-def test_missing_rates_are_derived_from_the_positions(client_node, pipeline, torques):
-    move = expected_move(0.5)
-    points = [point(k, positions=q, velocities=[], accelerations=[],
-                    time_from_start=duration_from_seconds(t))
-              for k, (t, q) in enumerate(zip(move.time, move.q.tolist()))]
-    sent = trajectory(points=points)
-    sent.header.stamp = client_node.get_clock().now().to_msg()
-    publisher = publish_trajectory(client_node, sent)
+def test_start_and_end_swap_atomically(client_node, trajectories):
+    values = current_values(client_node, 'trajectory_node')
+    seen = len(trajectories)
+    swapped = {'start': values['end'], 'end': values['start']}
+    result = ros_client.set_parameters_atomically(client_node, 'trajectory_node', swapped)
     try:
-        received = torques.for_trajectory(sent, 20.0)
+        assert result.successful, result.reason
+        assert count_after(client_node, trajectories, seen) == 1
+        first = trajectories[-1].points[0].positions
+        np.testing.assert_allclose(first, straight_line(
+            ARM, values['end'], values['start'], values['peak_speed'], values['period']).q[0],
+            atol=1e-15)
     finally:
-        client_node.destroy_publisher(publisher)
-    expected = joint_torque_terms(ARM, move.q, move.qd, move.qdd)
-    # Second-order differences of a 10 ms sampling: close to the exact rates, not equal.
-    np.testing.assert_allclose(np.array([m.gravity for m in received]), expected.gravity,
-                               atol=1e-12)
-    total = np.array([m.total for m in received])
-    assert np.abs(total - expected.total)[2:-2].max() < 0.05 * np.abs(expected.total).max()
-    assert 'derived them from the positions' in pipeline['dynamics'].log_path.read_text()
-
-
-def test_tool_path_follows_the_straight_line(client_node, pipeline):
-    from nav_msgs.msg import Path
-    paths = []
-    client_node.create_subscription(Path, 'tool_path', paths.append, LATCHED)
-    ros_client.wait_until(client_node, lambda: paths, 20.0, 'the latched tool path')
-    positions = np.array([[p.pose.position.x, p.pose.position.y, p.pose.position.z]
-                          for p in paths[-1].poses])
-    speed = 0.5 if len(positions) == len(expected_move(0.5).time) else 1.0
-    np.testing.assert_allclose(positions, expected_move(speed).position, atol=1e-15)
-    assert paths[-1].header.frame_id == 'base_link'
+        ros_client.set_parameters_atomically(client_node, 'trajectory_node', {
+            'start': values['start'], 'end': values['end']})
 
 
 @pytest.mark.parametrize('change, words', [
@@ -223,8 +470,10 @@ def test_tool_path_follows_the_straight_line(client_node, pipeline):
     ({'lengths': [0.0, 0.4]}, 'lengths must hold 3'),
     ({'playback_rate': -1.0}, 'playback_rate'),
     ({'playback_rate': float('inf')}, 'playback_rate'),
-    ({'joint_names': ['a', 'b']}, 'joint_names'),
-    ({'joint_names': ['a', 'a', 'b']}, 'distinct'),
+    ({'playback_rate': 1e-9}, 'playback_rate'),
+    ({'joint_names': ['a', 'a', 'b']}, 'read-only'),
+
+    ({'max_points': 0}, 'max_points'),
 ])
 def test_dynamics_node_rejects_bad_parameters(client_node, pipeline, change, words):
     results = ros_client.set_parameters(client_node, 'dynamics_node', change)
@@ -232,30 +481,72 @@ def test_dynamics_node_rejects_bad_parameters(client_node, pipeline, change, wor
     assert pipeline['dynamics'].poll() is None
 
 
-def test_paced_playback_spreads_the_points_over_the_scaled_duration(
-        client_node, pipeline, trajectories, torques):
+def test_paced_playback_spreads_the_points_over_the_scaled_duration(client_node, pipeline):
     rate = 4.0
-    assert ros_client.set_parameters(client_node, 'dynamics_node',
-                                     {'playback_rate': rate})[0].successful
+    assert ros_client.set_parameters_atomically(client_node, 'dynamics_node',
+                                                {'playback_rate': rate}).successful
+    stream = ros_client.TorqueCollector(client_node)
     try:
-        count = len(trajectories)
-        assert ros_client.set_parameters(client_node, 'trajectory_node',
-                                         {'peak_speed': 0.5})[0].successful
-        ros_client.wait_until(client_node, lambda: len(trajectories) > count, 20.0,
-                              'the republished trajectory')
-        wanted = ros_client.point_stamps(trajectories[-1])
-        arrivals = {}
-
-        def new_messages():
-            for message in torques.messages:
-                stamp = ros_client.nanoseconds(message.header.stamp)
-                if stamp in wanted and stamp not in arrivals:
-                    arrivals[stamp] = time.monotonic()
-            return len(arrivals)
-        ros_client.wait_until(client_node, lambda: new_messages() == len(wanted), 20.0,
+        prime(client_node, stream.subscription)
+        published = publication_times(client_node, stream)
+        move = expected_move(0.5, 0.05)
+        sent = trajectory(client_node, points=[
+            point(k, positions=q, velocities=qd, accelerations=qdd,
+                  time_from_start=duration_from_seconds(t))
+            for k, (t, q, qd, qdd) in enumerate(zip(move.time, move.q.tolist(), move.qd.tolist(),
+                                                    move.qdd.tolist()))])
+        publish(client_node, sent)
+        wanted = ros_client.point_stamps(sent)
+        ros_client.wait_until(client_node, lambda: wanted <= set(published), TIMEOUT,
                               'the paced torques')
-        spread = max(arrivals.values()) - min(arrivals.values())
-        duration = expected_move(0.5).time[-1] / rate
-        assert 0.8 * duration < spread < duration + 1.0
     finally:
-        ros_client.set_parameters(client_node, 'dynamics_node', {'playback_rate': 0.0})
+        client_node.destroy_subscription(stream.subscription)
+        ros_client.set_parameters_atomically(client_node, 'dynamics_node', {'playback_rate': 1.0})
+    times = sorted(published[s] for s in wanted)
+    spread = (times[-1] - times[0]) * 1e-9
+    duration = move.time[-1] / rate
+    assert duration - 0.01 <= spread < duration + 0.2
+
+
+def test_playback_follows_the_simulated_clock(client_node, launch):
+    sim = launch('dynamics_node', '-r', '__node:=sim_dynamics', '-r',
+                 'joint_trajectory:=/sim/joint_trajectory', '-r',
+                 'joint_torques:=/sim/joint_torques', '-r',
+                 'joint_torque_profile:=/sim/joint_torque_profile',
+                 '-p', 'use_sim_time:=true', alias='sim_dynamics')
+    clock = client_node.create_publisher(Clock, '/clock', 10)
+    stream = ros_client.TorqueCollector(client_node, '/sim/joint_torques')
+    publisher = client_node.create_publisher(JointTrajectory, '/sim/joint_trajectory', VOLATILE)
+    sent = trajectory(points=[point(k) for k in range(11)], stamp_ns=100 * 1_000_000_000)
+
+    def tick(seconds):
+        """Publish the simulated time (again: /clock is best effort); always False."""
+        clock.publish(Clock(clock=time_from_nanoseconds(int(seconds * 1e9))))
+        return False
+
+    try:
+        ros_client.wait_until(client_node, lambda: publisher.get_subscription_count() > 0
+                              and stream.subscription.get_publisher_count() > 0
+                              and clock.get_subscription_count() > 0, 30.0, 'the sim node')
+        # The sim node's clock reads 100 s before the trajectory comes; then the clock moves.
+        deadline = time.monotonic() + 0.5
+        while time.monotonic() < deadline:
+            tick(100.0)
+            ros_client.executor_for(client_node).spin_once(timeout_sec=0.05)
+        prime(client_node, stream.subscription, '/sim/joint_trajectory')
+        stream.messages.clear()
+        publisher.publish(sent)
+        for now, due in ((100.0, 1), (100.55, 6), (102.0, 11)):
+            ros_client.wait_until(client_node, lambda: tick(now) or len(stream.messages) >= due,
+                                  TIMEOUT, f'{due} points at sim time {now} s')
+            if due == 1:
+                assert log_lines(sim, 'publishing the torques')
+            deadline = time.monotonic() + 0.3  # and no more than are due
+            while time.monotonic() < deadline:
+                ros_client.executor_for(client_node).spin_once(timeout_sec=0.05)
+                tick(now)
+            assert len(stream.messages) == due, now
+    finally:
+        for entity in (clock, publisher):
+            client_node.destroy_publisher(entity)
+        client_node.destroy_subscription(stream.subscription)

@@ -45,7 +45,8 @@ def pose_matrices(position: npt.ArrayLike, quaternion_xyzw: npt.ArrayLike) -> np
     """
     position = finite_array(position, 'position', (3,))
     quaternion = finite_array(quaternion_xyzw, 'quaternion', (4,))
-    norm = np.linalg.norm(quaternion, axis=-1)
+    with np.errstate(over='ignore'):  # a huge quaternion has norm inf, refused just below
+        norm = np.linalg.norm(quaternion, axis=-1)
     index = first_bad(np.ravel(np.abs(norm - 1.0) > UNIT_TOLERANCE))
     if index is not None:
         raise SampleError(index, f'quaternion {index} has norm {np.ravel(norm)[index]:.6g}, '

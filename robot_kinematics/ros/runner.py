@@ -24,10 +24,11 @@ ERROR_LENGTH = 300
 
 def run(*node_classes, args=None, program: str = 'robot-kinematics') -> int:
     """Initialise rclpy with ``args``, spin one node of each class together, shut down cleanly."""
-    nodes, status = [], 0
+    nodes, status, initialised = [], 0, False
     try:
         signal.signal(signal.SIGINT, signal.default_int_handler)
         rclpy.init(args=args)
+        initialised = True
         for node_class in node_classes:
             nodes.append(node_class())
         executor = SingleThreadedExecutor()
@@ -37,7 +38,7 @@ def run(*node_classes, args=None, program: str = 'robot-kinematics') -> int:
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except Exception as error:  # a start-up failure, unless a signal shut the context down
-        if not nodes or rclpy.ok():
+        if not initialised or rclpy.ok():
             print(f'{program}: error: {shorten(str(error), ERROR_LENGTH)}', file=sys.stderr)
             status = 1
     finally:

@@ -30,6 +30,8 @@ from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory
 
 PAPER = ThreeLinkArm()
+SLOWEST_RATE = 1e-3
+"""Slowest paced playback, a thousandth of real time."""
 PARAMETERS = {
     'joint_names': Spec(list(PAPER.joint_names), 'names of joints 1..3', read_only=True),
     'lengths': Spec(list(PAPER.lengths), 'l1 (shoulder height), l2, l3, m'),
@@ -37,7 +39,8 @@ PARAMETERS = {
     'actuator_inertias': Spec(list(PAPER.actuator_inertias), 'Ia1, Ia2, Ia3, kg m^2'),
     'gravity': Spec(PAPER.gravity, 'gravity along -z, m/s^2', 0.0, 100.0),
     'playback_rate': Spec(1.0, 'pace of the joint_torques stream: 1 real time, 2 twice as '
-                               'fast, 0 every point at once', 0.0, 1000.0),
+                               f'fast, 0 every point at once; else at least {SLOWEST_RATE}',
+                          0.0, 1000.0),
     'max_points': Spec(100_000, 'largest accepted trajectory, points', 1, 10_000_000),
     'max_name_length': Spec(256, 'longest accepted frame id or joint name, characters', 1,
                             65_536),
@@ -62,6 +65,9 @@ def build_model(values: dict) -> dict:
                        actuator_inertias=parameters.floats(values['actuator_inertias'],
                                                            'actuator_inertias', 3),
                        gravity=values['gravity'], joint_names=joint_names)
+    if 0.0 < values['playback_rate'] < SLOWEST_RATE:
+        raise ValueError(f'playback_rate must be 0 (every point at once) or at least '
+                         f'{SLOWEST_RATE}, got {values["playback_rate"]:g}')
     return {'arm': arm, **{name: values[name] for name in (
         'playback_rate', 'max_points', 'max_name_length', 'max_playback_duration')}}
 
@@ -86,7 +92,7 @@ class DynamicsNode(Node):
         # there first, a volatile one matches plain publishers too; what both receive (a
         # transient-local publisher's) is taken once, by its publication's identity.
         self._seen = deque(maxlen=32)
-        self._subscriptions = [
+        self._trajectory_subscriptions = [
             self.create_subscription(JointTrajectory, 'joint_trajectory', self._on_trajectory,
                                      qos) for qos in (LATCHED, VOLATILE)]
         runner.watch_namesakes(self)
@@ -143,6 +149,7 @@ class DynamicsNode(Node):
         self.get_logger().info(f'publishing the torques of a {len(time)}-point trajectory')
         self._timer.timer_period_ns = TICK_NS[0]
         self._timer.reset()
+        self._play()  # what is due already goes out now, even while a simulated clock stands
 
     def _play(self) -> None:
         playback = self._playback

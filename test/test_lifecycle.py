@@ -1,0 +1,106 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+How the node processes start and stop: one-line start-up errors, signals at any moment.
+
+Every process runs in its own process group on the test run's domain and is
+stopped by the group (TERM, then KILL).
+"""
+
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+from robot_kinematics.ros import client as ros_client, processes
+
+MOMENTS = 30
+"""SIGTERM moments per node, spread over its start-up."""
+
+START_UP = 1.5
+"""Seconds the moments span: from before the imports end to after spinning starts."""
+
+AT_ONCE = 6
+"""Processes started together, so the 2-core machine keeps start-ups near their usual length."""
+
+
+def start(ros_domain, name, *ros_arguments):
+    return subprocess.Popen(
+        [sys.executable, '-m', 'robot_kinematics.ros.entry', name, '--ros-args',
+         *ros_arguments], env=processes.isolated_environment(ros_domain),
+        stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        start_new_session=True)
+
+
+@pytest.mark.parametrize('name, argument, words', [
+    ('ik_service_node', 'l2:=0.0', 'l2 must be a finite length > 0'),
+    ('ik_service_node', 'lower_limits:=[1.0]', 'lower_limits must hold 6 numbers'),
+    ('ik_service_node', "base_frame:=''", 'base_frame must be a frame id'),
+    ('trajectory_node', "base_frame:=''", 'base_frame must be a frame id'),
+    ('trajectory_node', 'period:=1e-9', 'period'),
+    ('dynamics_node', 'playback_rate:=-1.0', 'playback_rate'),
+    ('dynamics_node', 'playback_rate:=1', "'playback_rate'"),
+    ('dynamics_node', 'masses:=[-1.0,1.0,1.0]', 'masses must be'),
+])
+def test_bad_start_up_parameters_give_one_line_and_status_1(ros_domain, name, argument, words):
+    process = start(ros_domain, name, '-p', argument)
+    try:
+        stdout, stderr = process.communicate(timeout=60)
+    finally:
+        processes.stop(process)
+    assert process.returncode == 1
+    lines = (stdout + stderr).strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f'{name}: error: ') and words in lines[0], lines
+
+
+def test_an_unreadable_params_file_gives_one_line_and_status_1(ros_domain):
+    process = subprocess.run(
+        [sys.executable, '-m', 'robot_kinematics', 'ros', 'up', '--ros-args', '--params-file',
+         '/nonexistent.yaml'], env=processes.isolated_environment(ros_domain),
+        capture_output=True, text=True, timeout=60, start_new_session=True)
+    assert process.returncode == 1
+    errors = [line for line in process.stderr.splitlines() if 'robot-kinematics ros up: error:'
+              in line]
+    assert len(errors) == 1 and 'Traceback' not in process.stderr
+
+
+@pytest.mark.parametrize('name', processes.NODES)
+def test_sigterm_at_any_moment_of_start_up_exits_cleanly(ros_domain, name):
+    delays = [START_UP * k / (MOMENTS - 1) for k in range(MOMENTS)]
+    outcomes = []
+    for first in range(0, MOMENTS, AT_ONCE):
+        batch = [(delay, start(ros_domain, name)) for delay in delays[first:first + AT_ONCE]]
+        began = time.monotonic()
+        try:
+            for delay, process in batch:
+                time.sleep(max(0.0, began + delay - time.monotonic()))
+                process.send_signal(signal.SIGTERM)
+            for delay, process in batch:
+                stdout, stderr = process.communicate(timeout=30)
+                outcomes.append((delay, process.returncode, stdout + stderr))
+        finally:
+            for _, process in batch:
+                processes.stop(process)
+    for delay, status, output in outcomes:
+        # Before rclpy is up SIGTERM ends the process as by default; after, exit 0.
+        assert status in (0, -signal.SIGTERM), (delay, status, output)
+        assert 'Traceback' not in output and 'error' not in output.lower(), (delay, output)
+    assert any(status == 0 for _, status, _ in outcomes)  # some moments reached the spin
+
+
+def test_a_second_node_of_the_same_name_is_warned_about(client_node, ros_domain, tmp_path):
+    logs = [open(tmp_path / f'{k}.log', 'w') for k in range(2)]
+    twins = [processes.start_node('ik_service_node', ('-r', '__node:=twin_ik'),
+                                  processes.isolated_environment(ros_domain), log)
+             for log in logs]
+    try:
+        def warned():
+            return any('2 nodes named /twin_ik are running' in (tmp_path / f'{k}.log').read_text()
+                       for k in range(2))
+        ros_client.wait_until(client_node, warned, 30.0, 'the namesake warning')
+    finally:
+        for process in twins:
+            processes.stop(process)
+        for log in logs:
+            log.close()
