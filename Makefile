@@ -1,5 +1,5 @@
 # The project's commands; each sets up .venv (pinned) first when it is missing.
-.PHONY: run test bench venv clean
+.PHONY: run test bench stress venv clean
 
 venv:
 	@scripts/bootstrap
@@ -13,6 +13,9 @@ test: venv
 bench: venv
 	@.venv/bin/python bench/run_all.py
 	@.venv/bin/python bench/bench_ros.py
+
+stress: venv
+	@.venv/bin/python bench/stress_nodes.py
 
 clean:
 	rm -rf .venv build install log

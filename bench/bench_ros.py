@@ -6,8 +6,8 @@ Benchmarks of the nodes over Fast DDS on loopback: ``make bench``.
 1. ``solve_ik`` round trips from one client, one call at a time: p50 and p99
    latency, and the sustained call rate.
 2. End to end: a 1,000-point trajectory published to ``dynamics_node``
-   (playback as fast as possible) until its last ``joint_torques`` message is
-   received.
+   (``playback_rate`` 0: every point at once) until its last ``joint_torques``
+   message is received, and until its ``joint_torque_profile``.
 
 Each node runs in its own process on a private domain with localhost discovery.
 """
@@ -29,8 +29,8 @@ def main():
     domain = processes.private_domain_id()
     env = processes.isolated_environment(domain)
     os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')})
-    started = [processes.start_node(name, env=env)
-               for name in ('ik_service_node', 'dynamics_node')]
+    started = [processes.start_node('ik_service_node', env=env),
+               processes.start_node('dynamics_node', ('-p', 'playback_rate:=0.0'), env=env)]
     import rclpy
     rclpy.init()
     node = rclpy.create_node('bench_client')
@@ -46,8 +46,7 @@ def main():
 
 def service_latency(node):
     from robot_kinematics.ros import client as ros_client
-    from robot_kinematics_msgs.srv import SolveIK
-    client = node.create_client(SolveIK, 'solve_ik')
+    client = ros_client.solve_ik_client(node)
     executor = ros_client.executor_for(node)
     request = ros_client.solve_ik_request([0.5185019, 0.1632274, 0.3413613],
                                           [-0.6095402, 0.6151917, 0.1710101, 0.4698463])
@@ -82,28 +81,42 @@ def end_to_end(node):
     assert len(move.time) == TRAJECTORY_POINTS
     publisher = node.create_publisher(JointTrajectory, 'joint_trajectory', LATCHED)
     collector = ros_client.TorqueCollector(node)
+    profiles = ros_client.ProfileCollector(node)
     executor = ros_client.executor_for(node)
     ros_client.wait_until(node, lambda: publisher.get_subscription_count() > 0
                           and collector.subscription.get_publisher_count() > 0, 30.0,
                           'the dynamics node')
     time.sleep(1.0)  # both directions of discovery settled before timing starts
-    results = []
+    results, profile_times = [], []
     for _ in range(END_TO_END_REPEATS):
         header = Header(stamp=node.get_clock().now().to_msg())
         trajectory = conversions.trajectory_message(header, ThreeLinkArm().joint_names, move)
         last_stamp = conversions.time_after(header.stamp, float(move.time[-1]))
         collector.messages.clear()
+        seen = len(profiles.profiles)
         sent = time.perf_counter()
         publisher.publish(trajectory)
+        profile_at = None
         while not any(m.header.stamp == last_stamp for m in collector.messages[-5:]):
             executor.spin_once(timeout_sec=1.0)
+            if profile_at is None and len(profiles.profiles) > seen:
+                profile_at = time.perf_counter()
         results.append(time.perf_counter() - sent)
+        while profile_at is None:
+            executor.spin_once(timeout_sec=1.0)
+            if len(profiles.profiles) > seen:
+                profile_at = time.perf_counter()
+        profile_times.append(profile_at - sent)
         count = sum(1 for m in collector.messages if m.header.stamp.sec >= header.stamp.sec)
     results = np.array(results) * 1e3
     print(f'end to end, {TRAJECTORY_POINTS}-point trajectory to its last joint_torques message '
           f'(as fast as possible, {END_TO_END_REPEATS} runs): median {np.median(results):.1f} ms, '
           f'best {results.min():.1f} ms, worst {results.max():.1f} ms (target < 100 ms); '
           f'{count} messages received in the last run')
+    profile_times = np.array(profile_times) * 1e3
+    print(f'end to end, {TRAJECTORY_POINTS}-point trajectory to its joint_torque_profile '
+          f'({END_TO_END_REPEATS} runs): median {np.median(profile_times):.1f} ms, '
+          f'best {profile_times.min():.1f} ms, worst {profile_times.max():.1f} ms')
 
 
 if __name__ == '__main__':

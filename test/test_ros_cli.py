@@ -2,9 +2,11 @@
 # SPDX-License-Identifier: Apache-2.0
 """The ROS subcommands and the DDS demo, run as a user runs them."""
 
+import itertools
 import json
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -56,15 +58,21 @@ def test_ros_echo_torques_prints_rows(client_node, all_in_one):
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             start_new_session=True)
     try:
-        # The stream is live: start a move once the echo listens.
-        ros_client.wait_until(client_node, lambda: client_node.count_subscribers(
-            '/joint_torques') > 0, 30.0, 'the echo to subscribe')
-        for speed in (0.6, 0.5):
+        # The stream is live: start new moves until the echo, once it listens, has its rows.
+        deadline, speeds = time.monotonic() + 60.0, itertools.cycle((0.6, 0.5))
+        output = None
+        while output is None and time.monotonic() < deadline:
             assert ros_client.set_parameters_atomically(client_node, 'trajectory_node',
-                                                        {'peak_speed': speed}).successful
-        stdout, stderr = echo.communicate(timeout=30)
+                                                        {'peak_speed': next(speeds)}).successful
+            try:
+                output = echo.communicate(timeout=0.5)
+            except subprocess.TimeoutExpired:
+                pass
+        stdout, stderr = output or echo.communicate(timeout=30)
     finally:
         processes.stop(echo)
+        ros_client.set_parameters_atomically(client_node, 'trajectory_node',
+                                             {'peak_speed': 0.5})
     assert echo.returncode == 0, stderr
     rows = [json.loads(line) for line in stdout.splitlines()]
     assert len(rows) == 3 and rows[0]['joint_names'] == ['joint_1', 'joint_2', 'joint_3']

@@ -16,7 +16,7 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 from rclpy.parameter_client import AsyncParameterClient
 from robot_kinematics.ros.conversions import nanoseconds, seconds_from_time
-from robot_kinematics.ros.qos import LATCHED, STREAM
+from robot_kinematics.ros.qos import LATCHED, SERVICE, STREAM
 from robot_kinematics_msgs.msg import JointTorqueProfile, JointTorques
 from robot_kinematics_msgs.srv import SolveIK
 from sensor_msgs.msg import JointState
@@ -38,6 +38,11 @@ def solve_ik_request(position, quaternion_xyzw, frame_id: str = 'base_link',
     if seed is not None:
         request.seed = JointState(position=[float(v) for v in seed])
     return request
+
+
+def solve_ik_client(node, name: str = 'solve_ik'):
+    """Create a ``solve_ik`` client with the service's keep-all QoS (no response is dropped)."""
+    return node.create_client(SolveIK, name, qos_profile=SERVICE)
 
 
 _EXECUTORS = weakref.WeakKeyDictionary()

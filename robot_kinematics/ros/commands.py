@@ -19,7 +19,6 @@ from robot_kinematics.ros.conversions import seconds_from_time
 from robot_kinematics.ros.nodes.dynamics_node import DynamicsNode
 from robot_kinematics.ros.nodes.ik_service_node import IKServiceNode
 from robot_kinematics.ros.nodes.trajectory_node import TrajectoryNode
-from robot_kinematics_msgs.srv import SolveIK
 
 
 def solve(position, quaternion, frame_id: str, seed, timeout: float, as_json: bool):
@@ -27,7 +26,7 @@ def solve(position, quaternion, frame_id: str, seed, timeout: float, as_json: bo
     rclpy.init()
     node = rclpy.create_node('robot_kinematics_solve')
     try:
-        client = node.create_client(SolveIK, 'solve_ik')
+        client = ros_client.solve_ik_client(node)
         request = ros_client.solve_ik_request(position, quaternion, frame_id, seed)
         response = ros_client.call(node, client, request, timeout)
     finally:

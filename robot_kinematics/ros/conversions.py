@@ -223,14 +223,20 @@ def trajectory_start_ns(header: Header, now_ns: int, last_time: float) -> int:
     return start
 
 
-def torque_message(stamp_ns: int, frame_id: str, joint_names: list, terms: TorqueTerms,
+def torque_rows(terms: TorqueTerms) -> dict:
+    """Each term and the total as a list of per-point rows, ready for :func:`torque_message`."""
+    rows = {name: getattr(terms, name).tolist() for name in TERM_NAMES}
+    rows['total'] = terms.total.tolist()
+    return rows
+
+
+def torque_message(stamp_ns: int, frame_id: str, joint_names: list, rows: dict,
                    k: int) -> JointTorques:
-    """Build the JointTorques message of point ``k`` of ``terms``, stamped at ``stamp_ns``."""
+    """Build the JointTorques message of point ``k`` of :func:`torque_rows`, at ``stamp_ns``."""
     message = JointTorques(header=Header(stamp=time_from_nanoseconds(stamp_ns),
                                          frame_id=frame_id), joint_names=joint_names)
-    for name in TERM_NAMES:
-        setattr(message, name, doubles(getattr(terms, name)[k]))
-    message.total = doubles(terms.total[k])
+    for name, values in rows.items():
+        setattr(message, name, array('d', values[k]))
     return message
 
 

@@ -23,7 +23,6 @@ from robot_kinematics.paper import table1_pose
 from robot_kinematics.ros import client as ros_client, processes
 from robot_kinematics.ros.conversions import profile_terms, response_records, seconds_from_time
 from robot_kinematics.ros.qos import LATCHED
-from robot_kinematics_msgs.srv import SolveIK
 from trajectory_msgs.msg import JointTrajectory
 import yaml
 
@@ -71,7 +70,7 @@ def solve_table1(node) -> list[dict]:
     """Call ``solve_ik`` with the pose of Table 1's configuration."""
     pose = table1_pose()
     request = ros_client.solve_ik_request(pose[:3, 3], quaternions_from_matrices(pose[:3, :3]))
-    response = ros_client.call(node, node.create_client(SolveIK, 'solve_ik'), request, TIMEOUT)
+    response = ros_client.call(node, ros_client.solve_ik_client(node), request, TIMEOUT)
     return response_records(response)
 
 

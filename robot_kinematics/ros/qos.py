@@ -25,8 +25,11 @@ STREAM = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
 """A live signal: reliable and volatile, so a late subscriber gets nothing old; depth 100
 absorbs a burst of points published at once."""
 
-SERVICE = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
+SERVICE = QoSProfile(depth=100, history=HistoryPolicy.KEEP_ALL,
                      reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.VOLATILE)
-"""``solve_ik``: the services default with a deeper queue, so that requests from many
-concurrent clients wait instead of being dropped."""
+"""``solve_ik``, server and this project's clients: reliable and keep-all, so that requests and
+responses of many concurrent clients wait instead of being dropped. With 8 clients calling
+one at a time on this 2-core machine, the services default (keep-last 10) lost 19 of 6,179
+responses and keep-last 100 lost 2-7 in 7,000-13,000; keep-all lost none of 14,136
+(``bench/stress_nodes.py``)."""

@@ -10,6 +10,8 @@ at any moment exits 0 without a traceback (before rclpy is up, SIGTERM ends
 the process as the signal does by default).
 """
 
+import ctypes
+import gc
 import signal
 import sys
 
@@ -77,3 +79,18 @@ def watch_namesakes(node) -> None:
         state['warned'] = count > 1
 
     node.create_timer(NAMESAKE_CHECK_PERIOD, look, clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+
+def release_memory() -> None:
+    """
+    Hand freed heap back to the operating system after a large message.
+
+    CPython and glibc keep freed blocks for reuse, so without this a node's RSS
+    stays at its peak after one 100,000-point trajectory. ``malloc_trim`` is
+    glibc's; elsewhere only the garbage collection runs.
+    """
+    gc.collect()
+    try:
+        ctypes.CDLL('libc.so.6').malloc_trim(0)
+    except (OSError, AttributeError):
+        pass

@@ -18,6 +18,7 @@ clock reaches that stamp. Units: rad, rad/s, rad/s^2, N m.
 from collections import deque
 
 import numpy as np
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.models import ThreeLinkArm
@@ -55,6 +56,10 @@ BURST = 1000
 TICK_NS = (1_000_000, 100_000_000)
 """Shortest and longest wait between playback ticks, ns."""
 
+LARGE = 10_000
+"""Points (or frame-id characters) from which a trajectory's memory is handed back to the
+operating system once it is gone (:func:`~robot_kinematics.ros.runner.release_memory`)."""
+
 
 def build_model(values: dict) -> dict:
     """Build the arm and playback limits of a full parameter set; ValueError if they do not fit."""
@@ -88,6 +93,10 @@ class DynamicsNode(Node):
         self._playback = None
         self._timer = self.create_timer(TICK_NS[0] * 1e-9, self._play)
         self._timer.cancel()
+        # Runs after the callback that held a large message has let it go.
+        self._release_timer = self.create_timer(0.0, self._release, clock=Clock(
+            clock_type=ClockType.STEADY_TIME))
+        self._release_timer.cancel()
         # A transient-local subscription gets the latched trajectory of a publisher that was
         # there first, a volatile one matches plain publishers too; what both receive (a
         # transient-local publisher's) is taken once, by its publication's identity.
@@ -106,6 +115,8 @@ class DynamicsNode(Node):
         if identity in self._seen:
             return
         self._seen.append(identity)
+        if max(len(trajectory.points), len(trajectory.header.frame_id)) >= LARGE:
+            self._release_timer.reset()
         try:
             self._accept(trajectory)
         except ValueError as error:
@@ -144,7 +155,8 @@ class DynamicsNode(Node):
         names = list(arm.joint_names)
         self._profile_publisher.publish(conversions.torque_profile_message(
             start, frame_id, names, time, terms))
-        self._playback = {'frame_id': frame_id, 'names': names, 'terms': terms,
+        self._playback = {'frame_id': frame_id, 'names': names,
+                          'rows': conversions.torque_rows(terms),
                           'stamps': stamps, 'due': due, 'next': 0}
         self.get_logger().info(f'publishing the torques of a {len(time)}-point trajectory')
         self._timer.timer_period_ns = TICK_NS[0]
@@ -166,9 +178,16 @@ class DynamicsNode(Node):
         if playback['next'] >= count:
             self._timer.cancel()
             self._playback = None  # release the arrays
+            if count >= LARGE:
+                self._release_timer.reset()
+            self.get_logger().info(f'played back the torques of a {count}-point trajectory')
         elif due is not None:
             wait = int(due[playback['next']]) - now
             self._timer.timer_period_ns = min(max(wait, TICK_NS[0]), TICK_NS[1])
+
+    def _release(self) -> None:
+        self._release_timer.cancel()
+        runner.release_memory()
 
     def _publish(self, playback: dict, end: int) -> None:
         watched = {name: publisher for name, publisher in self._term_publishers.items()
@@ -178,7 +197,7 @@ class DynamicsNode(Node):
                 return
             message = conversions.torque_message(int(playback['stamps'][k]),
                                                  playback['frame_id'], playback['names'],
-                                                 playback['terms'], k)
+                                                 playback['rows'], k)
             self._torque_publisher.publish(message)
             for name, publisher in watched.items():
                 publisher.publish(conversions.joint_state(message.header, message.joint_names,
