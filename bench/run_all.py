@@ -21,7 +21,8 @@ import time  # noqa: E402
 import numpy as np  # noqa: E402
 
 from robot_kinematics.core import (  # noqa: E402
-    forward_kinematics, joint_torque_terms, SixLinkArm, solve_ik, straight_line, ThreeLinkArm)
+    forward_kinematics, joint_torque_terms, move_duration, SixLinkArm, solve_ik, straight_line,
+    ThreeLinkArm)
 
 
 def best_time(function, repeats: int) -> float:
@@ -83,7 +84,7 @@ def main():
         report(f'torque breakdown, N={n:.0e}', seconds, n, 'sample',
                'target >= 5,000,000 sample/s')
     start, end = (0.4, -0.25, 0.0), (0.4, 0.25, 0.5)
-    period = 2.6516504294495533 / 10_000  # 1e4 intervals of the 0.5 m/s quintic move
+    period = move_duration(start, end, 0.5) / 10_000  # 1e4 intervals of the 0.5 m/s move
     seconds = best_time(lambda: straight_line(arm3, start, end, 0.5, period), 7)
     n = len(straight_line(arm3, start, end, 0.5, period).time)
     report(f'straight-line trajectory, N={n}', seconds, n, 'sample')

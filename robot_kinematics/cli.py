@@ -16,6 +16,7 @@ import sys
 import numpy as np
 
 from robot_kinematics import paper, report
+from robot_kinematics.core.arm3 import ELBOWS
 from robot_kinematics.core.dh import forward_kinematics
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.ik6 import IKStatus, rank_by_seed, solve_ik
@@ -82,7 +83,7 @@ def _add_line_flags(parser):
     parser.add_argument('--speed', type=float, default=0.5, help='peak tool speed, m/s')
     parser.add_argument('--period', type=float, default=0.01, help='sample period, s')
     parser.add_argument('--profile', choices=PROFILES, default='quintic')
-    parser.add_argument('--elbow', choices=('up', 'down'), default='up')
+    parser.add_argument('--elbow', choices=ELBOWS, default='up')
 
 
 def _fk(args):
@@ -188,7 +189,7 @@ def build_parser() -> argparse.ArgumentParser:
                          help='joint shown in the table (1-based)')
     experiment = commands.add_parser('experiment', help="the paper's Table 1 and joint-2 torques")
     experiment.add_argument('--profile', choices=PROFILES, default='quintic')
-    experiment.add_argument('--elbow', choices=('up', 'down'), default='up')
+    experiment.add_argument('--elbow', choices=ELBOWS, default='up')
     for sub in (fk, ik, trajectory, torques, experiment):
         sub.add_argument('--json', action='store_true', help='machine-readable output')
 

@@ -30,6 +30,12 @@ SAMPLES_PER_MOVE = 400
 """Sample intervals per move, the same at every speed so the samples share tau."""
 
 
+def sample_period(speed: float, profile: str = 'quintic', start=LINE_START,
+                  end=LINE_END) -> float:
+    """Sample period (s) of :data:`SAMPLES_PER_MOVE` intervals at ``speed`` (m/s): one tau grid."""
+    return move_duration(start, end, speed, profile) / SAMPLES_PER_MOVE
+
+
 def table1_pose(arm: SixLinkArm = SixLinkArm()) -> np.ndarray:
     """Return ``T_base_tool`` of Table 1's configuration, through forward kinematics."""
     return forward_kinematics(arm.chain, np.radians(TABLE1_Q_DEG))
@@ -68,7 +74,7 @@ def joint_torque_peaks(arm: ThreeLinkArm = ThreeLinkArm(), speeds=PEAK_SPEEDS, j
     """
     summary = []
     for speed in speeds:
-        period = move_duration(LINE_START, LINE_END, speed, profile) / SAMPLES_PER_MOVE
+        period = sample_period(speed, profile)
         move = straight_line(arm, LINE_START, LINE_END, speed, period, profile, elbow)
         terms = joint_torque_terms(arm, move.q, move.qd, move.qdd)
         columns = {name: getattr(terms, name) for name in TERM_NAMES}

@@ -34,7 +34,8 @@ def arm3():
 @pytest.fixture(scope='session')
 def ros_domain():
     """Give this test run a ROS domain of its own, with discovery kept to this host."""
-    domain = 20 + os.getpid() % 80
+    from robot_kinematics.ros.processes import private_domain_id
+    domain = private_domain_id()
     os.environ.update(ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
     return domain
 

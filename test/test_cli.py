@@ -6,11 +6,11 @@ import json
 import subprocess
 import sys
 
+import lagrangian
 import numpy as np
 import pytest
-
-from robot_kinematics.core.dh import forward_kinematics
-from robot_kinematics.core.models import SixLinkArm
+from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
+from test_dh import reference_fk
 
 
 def run(*args):
@@ -24,11 +24,10 @@ def run_json(*args):
     return json.loads(done.stdout)
 
 
-def test_fk_json_matches_the_dh_product():
+def test_fk_json_matches_the_explicit_dh_product():
     q = np.radians([10, 45, -60, -30, 45, 30])
     result = run_json('fk', '--joints-deg', *map(str, np.degrees(q)))
-    np.testing.assert_allclose(result['matrix'], forward_kinematics(SixLinkArm().chain, q),
-                               atol=1e-15)
+    np.testing.assert_allclose(result['matrix'], reference_fk(SixLinkArm().chain, q), atol=1e-15)
 
 
 def test_ik_from_a_pose_returns_the_original_among_eight():
@@ -59,8 +58,13 @@ def test_trajectory_and_torques_json_keys():
     torques = run_json('torques', '--speed', '1.0', '--period', '0.05')
     assert set(torques['terms_n_m']) == {'effective_inertia', 'coupling_inertia',
                                          'actuator_inertia', 'centripetal', 'coriolis', 'gravity'}
-    total = sum(np.array(v) for v in torques['terms_n_m'].values())
-    np.testing.assert_allclose(total, torques['total_n_m'], atol=1e-12)
+    # The total against a finite-difference Lagrangian (actuator inertias in its kinetic
+    # energy), at the move's own states (from the trajectory command).
+    arm = ThreeLinkArm()
+    for k in (0, len(move['time_s']) // 3, len(move['time_s']) - 1):
+        q, qd, qdd = (np.array(move[key][k]) for key in ('q_rad', 'qd_rad_s', 'qdd_rad_s2'))
+        expected = lagrangian.torques(arm, q, qd, qdd)
+        np.testing.assert_allclose(torques['total_n_m'][k], expected, rtol=0, atol=1e-6)
 
 
 def test_experiment_reports_the_factor_four():

@@ -8,8 +8,10 @@ import subprocess
 import sys
 import time
 
+import lagrangian
 import numpy as np
 import pytest
+from robot_kinematics.core.models import ThreeLinkArm
 
 from robot_kinematics.ros import processes
 
@@ -53,6 +55,12 @@ def test_ros_solve_reports_a_refusal_with_its_reason(all_in_one):
 
 def test_ros_echo_torques_prints_rows(client_node, all_in_one):
     from robot_kinematics.ros import client as ros_client
+    from robot_kinematics.ros.conversions import seconds_from_time
+    from robot_kinematics.ros.qos import LATCHED
+    from trajectory_msgs.msg import JointTrajectory
+    trajectories = []
+    subscription = client_node.create_subscription(JointTrajectory, 'joint_trajectory',
+                                                   trajectories.append, LATCHED)
     echo = subprocess.Popen([sys.executable, '-m', 'robot_kinematics', 'ros', 'echo-torques',
                              '--count', '3', '--json', '--timeout', '30'], env=all_in_one,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
@@ -73,14 +81,20 @@ def test_ros_echo_torques_prints_rows(client_node, all_in_one):
         processes.stop(echo)
         ros_client.set_parameters_atomically(client_node, 'trajectory_node',
                                              {'peak_speed': 0.5})
+        client_node.destroy_subscription(subscription)
     assert echo.returncode == 0, stderr
     rows = [json.loads(line) for line in stdout.splitlines()]
     assert len(rows) == 3 and rows[0]['joint_names'] == ['joint_1', 'joint_2', 'joint_3']
+    # Each row against a finite-difference Lagrangian at its trajectory point's state.
+    points = {seconds_from_time(t.header.stamp) + seconds_from_time(p.time_from_start): p
+              for t in trajectories for p in t.points}
+    arm = ThreeLinkArm()
     for row in rows:
-        terms = ('effective_inertia', 'coupling_inertia', 'actuator_inertia', 'centripetal',
-                 'coriolis', 'gravity')
-        np.testing.assert_allclose(sum(np.array(row[name]) for name in terms), row['total'],
-                                   atol=1e-12)
+        stamp = min(points, key=lambda s: abs(s - row['stamp_s']))
+        assert abs(stamp - row['stamp_s']) < 1e-6
+        point = points[stamp]
+        expected = lagrangian.torques(arm, point.positions, point.velocities, point.accelerations)
+        np.testing.assert_allclose(row['total'], expected, rtol=0, atol=1e-6)
 
 
 def test_ros_solve_without_a_service_times_out_cleanly(ros_domain):

@@ -20,6 +20,7 @@ import numpy.typing as npt
 
 from robot_kinematics.core.backend import ARRAY
 from robot_kinematics.core.models import ThreeLinkArm
+from robot_kinematics.core.planar import two_link_angles
 from robot_kinematics.core.validation import first_bad, rows, SampleError
 
 ELBOWS = ('up', 'down')
@@ -29,11 +30,16 @@ SINGULARITY_TOLERANCE = 1e-9
 """Smallest accepted ``|det J| / (l2 l3 (l2 + l3))``, dimensionless."""
 
 
+def horizontal_reach(arm: ThreeLinkArm, c2, c23):
+    """Return ``rho = l2 cos theta2 + l3 cos(theta2 + theta3)``, m: the reach from the z axis."""
+    return arm.lengths[1] * c2 + arm.lengths[2] * c23
+
+
 def _trig(arm: ThreeLinkArm, q: np.ndarray):
     """Return ``c1, s1, rho, height`` and ``c23, s23`` for ``q`` of shape (N, 3)."""
     _, l2, l3 = arm.lengths
     (c1, c2, c23), (s1, s2, s23) = ARRAY.cos_sin(np.stack([q[:, 0], q[:, 1], q[:, 1] + q[:, 2]]))
-    return c1, s1, l2 * c2 + l3 * c23, l2 * s2 + l3 * s23, c23, s23
+    return c1, s1, horizontal_reach(arm, c2, c23), l2 * s2 + l3 * s23, c23, s23
 
 
 def tool_position(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
@@ -86,16 +92,14 @@ def joint_angles(arm: ThreeLinkArm, position: npt.ArrayLike, elbow: str = 'up') 
     position = rows(position, 'position', 3)
     l1, l2, l3 = arm.lengths
     reach = np.hypot(position[:, 0], position[:, 1])
-    height = position[:, 2] - l1
-    cos3 = (reach ** 2 + height ** 2 - l2 ** 2 - l3 ** 2) / (2.0 * l2 * l3)
-    index = first_bad(np.abs(cos3) > 1.0)
+    theta2_up, theta3_up, theta2_down, theta3_down, out_of_reach, _ = two_link_angles(
+        l2, l3, reach, position[:, 2] - l1, 0.0, ARRAY)
+    index = first_bad(out_of_reach)
     if index is not None:
         raise SampleError(index, f'point {index} {position[index].tolist()} m is out of reach: '
                           f'its distance from the shoulder must lie in '
                           f'[{abs(l2 - l3):g}, {l2 + l3:g}] m')
-    theta3 = np.arccos(cos3) * (-1.0 if elbow == 'up' else 1.0)
-    theta2 = (np.arctan2(height, reach)
-              - np.arctan2(l3 * np.sin(theta3), l2 + l3 * np.cos(theta3)))
+    theta2, theta3 = (theta2_up, theta3_up) if elbow == 'up' else (theta2_down, theta3_down)
     return np.stack([np.arctan2(position[:, 1], position[:, 0]), theta2, theta3], axis=-1)
 
 

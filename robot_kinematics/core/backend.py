@@ -4,12 +4,28 @@
 Elementwise maths for one sample (Python floats) or a batch (1-D NumPy arrays).
 
 The kinematics formulas are written once, over *columns* that are either
-floats or arrays of one shape, with ``+ - * /``, comparisons, ``& |`` and
-the functions of a namespace ``xp`` (``cos_sin`` of one column,
-``cos_sin_many`` of a sequence of them; ``any``, ``take`` and ``put`` to redo
-a step on the few samples that need it): :data:`SCALAR` (the ``math`` module:
-no per-call array overhead, for a single pose) or :data:`ARRAY` (NumPy, for
-batches). This is the array-API pattern of passing the namespace explicitly.
+floats or arrays of one shape, and run on a namespace ``xp``: :data:`SCALAR`
+(the ``math`` module: no per-call array overhead, for a single pose) or
+:data:`ARRAY` (NumPy, for batches). This is the array-API pattern of passing
+the namespace explicitly.
+
+The column contract, what a formula may and may not do to run on both:
+
+- It may use ``+ - * / **`` (by a constant), unary minus, ``abs``, comparisons,
+  ``&`` and ``|`` between flags, and the functions of ``xp``: ``atan2``,
+  ``sqrt``, ``asin``, ``floor``, ``cos_sin`` (of one column), ``cos_sin_many``
+  (of a sequence), ``where``, ``clip``, ``minimum``, ``maximum``,
+  ``logical_not``; ``any``, ``take`` and ``put`` to redo a step on the few
+  samples that need it.
+- It may not branch on a column (``if``, ``and``, ``or``, ``not``: ambiguous for
+  arrays), negate a flag with ``~`` (``~True`` is ``-2``), call ``math`` or
+  ``numpy`` directly, index, reduce (other than ``xp.any`` to decide a redo),
+  or change its inputs in place.
+- Both branches of ``xp.where`` are evaluated on both backends, so each must be
+  finite and raise nothing for every input: guard a denominator with
+  ``xp.where(ok, d, 1.0)`` and clip before ``sqrt`` and ``asin``.
+- Constants and columns mix freely; a result may be a plain constant (one value
+  for every sample), which callers broadcast.
 """
 
 import math

@@ -21,6 +21,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 import numpy.typing as npt
 
+from robot_kinematics.core.arm3 import horizontal_reach
 from robot_kinematics.core.backend import ARRAY
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.validation import rows
@@ -81,7 +82,7 @@ def _coefficients(arm: ThreeLinkArm, q: np.ndarray) -> dict[str, np.ndarray]:
     c3, s3 = ARRAY.cos_sin(q[2])
     c23, s23 = ARRAY.cos_sin(q[1] + q[2])
     l2c2 = l2 * c2
-    rho = l2c2 + l3 * c23
+    rho = horizontal_reach(arm, c2, c23)
     m3_l2_l3_s3 = (m3 * l2 * l3) * s3
     d211 = (m2 * l2) * l2c2 * s2 + m3 * rho * (l2 * s2 + l3 * s23)
     d311 = (m3 * l3) * rho * s23

@@ -36,6 +36,7 @@ from robot_kinematics.core.angles import wrap_to_pi
 from robot_kinematics.core.backend import ARRAY, SCALAR
 from robot_kinematics.core.dh import compose
 from robot_kinematics.core.models import SixLinkArm
+from robot_kinematics.core.planar import two_link_angles
 from robot_kinematics.core.validation import batch, finite_array, first_bad, SampleError
 
 PAPER_CONFIGURATIONS = ('front_elbow_up', 'front_elbow_down', 'back_elbow_up',
@@ -340,27 +341,10 @@ def _in_arm_plane(arm: SixLinkArm, n, a, wrist, theta1, flip: float, tolerance: 
     cos_psi, sin_psi = xp.cos_sin(psi)
 
     joint4_r, joint4_h = wrist_r - arm.l4 * cos_psi, wrist_h - arm.l4 * sin_psi
-    joint4_sq = joint4_r * joint4_r + joint4_h * joint4_h
-    # Out of reach by more than half the tolerance (m), what the clipped elbow then misses by
-    # (a turned theta1 may add the other half); within it the elbow is stretched or folded
-    # exactly (theta3 = 0 or pi), which keeps theta3 on a joint limit there: its square-root
-    # conditioning would put it up to 1e-6 rad off.
-    joint4_distance = xp.sqrt(joint4_sq)
-    beyond, within = joint4_distance - (arm.l2 + arm.l3), abs(arm.l2 - arm.l3) - joint4_distance
-    out_of_reach = (beyond > 0.5 * tolerance) | (within > 0.5 * tolerance)
-    stretched, folded = abs(beyond) <= 0.5 * tolerance, abs(within) <= 0.5 * tolerance
-    elbow_singular = stretched | folded
-    # 1 -+ cos(theta3) by the law of cosines, each without cancellation near its zero.
-    two_l2_l3 = 2.0 * arm.l2 * arm.l3
-    one_minus_cos3 = xp.where(stretched, 0.0, xp.where(folded, 2.0, xp.clip(
-        ((arm.l2 + arm.l3) ** 2 - joint4_sq) / two_l2_l3, 0.0, 2.0)))
-    one_plus_cos3 = xp.where(folded, 0.0, xp.where(stretched, 2.0, xp.clip(
-        (joint4_sq - (arm.l2 - arm.l3) ** 2) / two_l2_l3, 0.0, 2.0)))
-    cos3 = xp.where(one_plus_cos3 < one_minus_cos3, one_plus_cos3 - 1.0, 1.0 - one_minus_cos3)
-    sin3 = xp.sqrt(one_minus_cos3 * one_plus_cos3)
-    theta3 = xp.atan2(sin3, cos3)
-    beta = xp.atan2(arm.l3 * sin3, (arm.l2 - arm.l3) + arm.l3 * one_plus_cos3)
-    gamma = xp.atan2(joint4_h, joint4_r)
+    # Out of reach by more than half the tolerance (m), what the clipped elbow then misses by;
+    # a turned theta1 may add the other half (_family).
+    theta2_up, theta3_up, theta2_down, theta3_down, out_of_reach, elbow_singular = (
+        two_link_angles(arm.l2, arm.l3, joint4_r, joint4_h, tolerance, xp))
 
     cos5, sin5 = -a_n, a_r * cos_psi + az * sin_psi
     theta5 = xp.atan2(sin5, cos5)
@@ -368,8 +352,8 @@ def _in_arm_plane(arm: SixLinkArm, n, a, wrist, theta1, flip: float, tolerance: 
     theta6 = xp.atan2(sin_psi * n_r - cos_psi * nz,
                       cos5 * (cos_psi * n_r + sin_psi * nz) + sin5 * n_n)
 
-    up = [theta1, gamma + beta, -theta3, psi - gamma - beta + theta3, theta5, theta6]
-    down = [theta1, gamma - beta, theta3, psi - gamma + beta - theta3, theta5, theta6]
+    up = [theta1, theta2_up, theta3_up, psi - theta2_up - theta3_up, theta5, theta6]
+    down = [theta1, theta2_down, theta3_down, psi - theta2_down - theta3_down, theta5, theta6]
     return up, down, [out_of_reach, wrist_singular, elbow_singular,
                       in_plane < NEAR_SINGULAR]
 

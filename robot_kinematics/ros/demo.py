@@ -29,9 +29,6 @@ import yaml
 TIMEOUT = 30.0
 """Longest wait for any one step, s (discovery on loopback takes a few seconds)."""
 
-SPEEDS_AND_PERIODS = ((0.5, 0.01), (1.0, 0.005))
-"""Peak speeds (m/s) with sample periods (s) that give both moves the same tau grid."""
-
 
 def run(domain_id: int | None = None) -> int:
     """Run the experiment; return the exit status."""
@@ -80,7 +77,9 @@ def torque_summary(node, settings: dict) -> list[dict]:
     node.create_subscription(JointTrajectory, 'joint_trajectory', trajectories.append, LATCHED)
     collector = ros_client.ProfileCollector(node)
     summary = []
-    for speed, period in SPEEDS_AND_PERIODS:
+    for speed in paper.PEAK_SPEEDS:
+        period = paper.sample_period(speed, settings['profile'], settings['start'],
+                                     settings['end'])
         result = ros_client.set_parameters_atomically(
             node, 'trajectory_node', {'peak_speed': speed, 'period': period}, TIMEOUT)
         if not result.successful:

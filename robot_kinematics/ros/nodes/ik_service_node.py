@@ -22,7 +22,7 @@ from robot_kinematics_msgs.srv import SolveIK
 
 PARAMETERS = {
     'base_frame': Spec('base_link', 'frame the requested poses must be in (REP 105)'),
-    'joint_names': Spec([f'joint_{i}' for i in range(1, 7)], 'names of joints 1..6',
+    'joint_names': Spec(list(SixLinkArm().joint_names), 'names of joints 1..6',
                         read_only=True),
     'l1': Spec(SixLinkArm.l1, 'shoulder height above the base, m', 0.0, 100.0),
     'l2': Spec(SixLinkArm.l2, 'upper arm length, m (> 0)', 0.0, 100.0),

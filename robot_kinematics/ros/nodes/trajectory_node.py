@@ -12,6 +12,7 @@ change that gives no valid move (keeping the last one). Units: m, m/s, s, rad.
 from nav_msgs.msg import Path
 from rclpy.node import Node
 from robot_kinematics import paper
+from robot_kinematics.core.arm3 import ELBOWS
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.trajectory import MAX_SAMPLES, PROFILES, straight_line
 from robot_kinematics.ros import conversions, parameters, runner
@@ -22,7 +23,7 @@ from trajectory_msgs.msg import JointTrajectory
 
 PARAMETERS = {
     'base_frame': Spec('base_link', 'frame of the tool path (REP 105)'),
-    'joint_names': Spec([f'joint_{i}' for i in range(1, 4)], 'names of joints 1..3',
+    'joint_names': Spec(list(ThreeLinkArm().joint_names), 'names of joints 1..3',
                         read_only=True),
     'lengths': Spec(list(ThreeLinkArm().lengths), 'l1 (shoulder height), l2, l3, m'),
     'start': Spec(list(paper.LINE_START), 'start point P1, m, base frame'),
@@ -30,7 +31,7 @@ PARAMETERS = {
     'peak_speed': Spec(paper.PEAK_SPEEDS[0], 'highest tool speed, m/s', 1e-6, 1e3),
     'profile': Spec('quintic', f'speed profile: {" | ".join(PROFILES)}'),
     'period': Spec(0.01, 'sample period, s', 1e-6, 60.0),
-    'elbow': Spec('up', 'elbow branch: up (theta3 <= 0) | down'),
+    'elbow': Spec(ELBOWS[0], f'elbow branch: {" | ".join(ELBOWS)} (up: theta3 <= 0)'),
     'max_samples': Spec(MAX_SAMPLES, 'largest accepted number of samples of the move', 2,
                         10_000_000),
     'max_name_length': Spec(256, 'longest accepted frame id or joint name, characters', 1,
