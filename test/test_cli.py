@@ -94,6 +94,13 @@ def test_reachable_poses_are_solved_by_default(joints_deg, status):
      'no valid solution (out_of_reach)'),
     (('trajectory', '--end', '0.4', '0.25', '0.9'), 2, 'leaves the usable workspace'),
     (('torques', '--speed', '-1'), 2, 'peak_speed'),
+    (('trajectory', '--period', '1e-9'), 2, 'more than max_samples (100000)'),
+    (('torques', '--period', '1e-9'), 2, 'more than max_samples (100000)'),
+    (('torques', '--speed', '1e150', '--period', '1e-160'), 2, 'more than max_samples'),
+    (('ik', '--position', '1e308', '1e308', '1e308', '--quaternion', '1e308', '1e308', '1e308',
+      '1e308'), 2, 'norm inf'),
+    (('ros', 'solve', '--position', '0.5', '0', '0.3', '--quaternion', '0', '0', '0', '1',
+      '--timeout', 'nan'), 2, '--timeout: must be in (0, 86400] s'),
 ])
 def test_bad_input_exits_non_zero_with_one_line(args, status, message):
     done = run(*args)

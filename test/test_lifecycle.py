@@ -104,3 +104,39 @@ def test_a_second_node_of_the_same_name_is_warned_about(client_node, ros_domain,
             processes.stop(process)
         for log in logs:
             log.close()
+
+
+def test_sigterm_during_a_long_burst_stops_within_a_second(client_node, ros_domain, tmp_path):
+    """100,000 points published at once (playback_rate 0): SIGTERM ends it, without an error."""
+    from robot_kinematics.ros.conversions import duration_from_seconds
+    from robot_kinematics.ros.qos import VOLATILE
+    from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+    log_path = tmp_path / 'burst.log'
+    with open(log_path, 'w') as log:
+        node = processes.start_node('dynamics_node', ('-r', '__node:=burst_dynamics', '-r',
+                                                      'joint_trajectory:=/burst/trajectory',
+                                                      '-r', 'joint_torques:=/burst/torques',
+                                                      '-p', 'playback_rate:=0.0'),
+                                    processes.isolated_environment(ros_domain), log)
+    publisher = client_node.create_publisher(JointTrajectory, '/burst/trajectory', VOLATILE)
+    try:
+        ros_client.wait_until(client_node, lambda: publisher.get_subscription_count() > 0, 30.0,
+                              'the dynamics node')
+        publisher.publish(JointTrajectory(joint_names=['joint_1', 'joint_2', 'joint_3'], points=[
+            JointTrajectoryPoint(positions=[0.1, 0.2, -0.3], velocities=[0.0] * 3,
+                                 accelerations=[0.0] * 3,
+                                 time_from_start=duration_from_seconds(k * 1e-3))
+            for k in range(100_000)]))
+        ros_client.wait_until(client_node, lambda: 'publishing the torques of a 100000-point'
+                              in log_path.read_text(), 60.0, 'the burst to start')
+        node.send_signal(signal.SIGTERM)
+        sent = time.monotonic()
+        status = node.wait(timeout=10.0)
+        stopped_after = time.monotonic() - sent
+    finally:
+        client_node.destroy_publisher(publisher)
+        processes.stop(node)
+    text = log_path.read_text()
+    assert status == 0 and stopped_after < 1.0, (status, stopped_after)
+    assert 'played back' not in text  # it was stopped in the middle
+    assert 'error' not in text.lower() and 'Traceback' not in text

@@ -312,6 +312,9 @@ BAD_TRAJECTORIES = [
     ({'points': [point(k, velocities=[1e200] * 3) for k in range(3)]}, 'torques overflow'),
     ({'stamp_ns': (2 ** 31 - 1) * 1_000_000_000, 'points': [point(0), point(10)]},
      'beyond the int32 seconds'),
+    ({'points': [point(0), point(1, time_from_start=Duration(sec=10_000))]},
+     'later than max_playback_duration (3600 s)'),
+    ({'points': [point(k) for k in range(100_001)]}, 'more than max_points (100000)'),
 ]
 
 
@@ -330,6 +333,7 @@ def test_bad_trajectories_are_rejected_with_a_logged_reason(client_node, pipelin
     assert not any(nanoseconds(p.header.stamp) == nanoseconds(sent.header.stamp)
                    for p in profiles.profiles)
     assert dynamics.poll() is None
+    assert 'Warning' not in dynamics.log_path.read_text().replace('[WARN]', '')
 
 
 def test_an_oversized_frame_id_is_rejected_with_a_short_message(client_node, pipeline):
@@ -380,6 +384,7 @@ def test_tool_path_follows_the_straight_line(client_node, pipeline, trajectories
     ({'peak_speed': -1.0}, 'peak_speed'),
     ({'peak_speed': 1e-300}, 'peak_speed'),
     ({'period': 1e-6}, 'max_samples (100000)'),
+    ({'peak_speed': 1e-4}, 'max_samples (100000)'),
     ({'end': [0.4, 0.25, 0.9]}, 'leaves the usable workspace'),
     ({'end': list(paper.LINE_START)}, 'differ'),
     ({'profile': 'sine'}, 'profile'),
