@@ -11,7 +11,10 @@ import pytest
 from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
 
 
-settings.register_profile('default', max_examples=1000, deadline=None)
+# CI replays the same examples every run (a new counterexample shows up on a developer's
+# machine, where each run draws new ones), so a green main stays green.
+settings.register_profile('default', max_examples=1000, deadline=None,
+                          derandomize=os.environ.get('CI') == 'true')
 settings.register_profile('thorough', max_examples=20000, deadline=None)
 settings.load_profile(os.environ.get('HYPOTHESIS_PROFILE', 'default'))
 

@@ -116,8 +116,10 @@ def test_a_configuration_at_or_within_its_joint_limits_is_found(q, widths, where
                      np.where(np.array(where) == 'upper', q - widths, q - 0.5 * widths))
     arm = SixLinkArm(lower=tuple(lower), upper=tuple(lower + widths))
     q = np.clip(q, arm.lower, arm.upper)
-    # Where a joint is free the representative is chosen for reach, not for the limits.
-    assume(conditioning(q) < 1e-3)
+    # Where a joint is free the representative is chosen for reach, not for the limits; and a
+    # configuration exactly on its limits is found when the solve's error is below the
+    # tolerance the limits allow.
+    assume(10.0 * conditioning(q) < LIMIT_TOLERANCE)
     solutions = solve_ik(arm, forward_kinematics(arm.chain, q), wrap=wrap)
     assert_reproduces(arm, q, solutions)
     assert gap_to(solutions, q) <= 1e-9 + 10.0 * conditioning(q)

@@ -32,12 +32,22 @@ TIMEOUT = 20.0
 
 
 @pytest.fixture(scope='module')
-def pipeline(launch):
-    return {'trajectory': launch('trajectory_node'), 'dynamics': launch('dynamics_node')}
+def pipeline(launch, client_node, profiles):
+    """Both nodes, once the dynamics node has taken the trajectory node's first move."""
+    started = {'trajectory': launch('trajectory_node'), 'dynamics': launch('dynamics_node')}
+    first = []
+    subscription = client_node.create_subscription(JointTrajectory, 'joint_trajectory',
+                                                   first.append, LATCHED)
+    try:
+        ros_client.wait_until(client_node, lambda: first, TIMEOUT, 'the first trajectory')
+        profiles.for_trajectory(first[0], TIMEOUT)  # it cannot replace a test's one later
+    finally:
+        client_node.destroy_subscription(subscription)
+    return started
 
 
 @pytest.fixture(scope='module')
-def profiles(client_node, pipeline):
+def profiles(client_node):
     return ros_client.ProfileCollector(client_node)
 
 
@@ -253,19 +263,24 @@ def publication_times(node, collector) -> dict:
     return published
 
 
-def test_real_time_stream_is_never_stamped_ahead_of_its_publication(client_node, pipeline):
-    stream = ros_client.TorqueCollector(client_node)
+def stream_of(node, sent) -> tuple[dict, set]:
+    """Publish ``sent``; return when each of its stream messages went out, and their stamps."""
+    stream = ros_client.TorqueCollector(node)
     try:
-        prime(client_node, stream.subscription)
-        published = publication_times(client_node, stream)
-        sent = trajectory(client_node, points=[point(k, time_from_start=duration_from_seconds(
-            0.05 * k)) for k in range(20)])
-        publish(client_node, sent)
+        prime(node, stream.subscription)
+        published = publication_times(node, stream)
+        publish(node, sent)
         wanted = ros_client.point_stamps(sent)
-        ros_client.wait_until(client_node, lambda: wanted <= set(published), TIMEOUT,
-                              'the real-time stream')
+        ros_client.wait_until(node, lambda: wanted <= set(published), TIMEOUT,
+                              'the stream of the trajectory')
     finally:
-        client_node.destroy_subscription(stream.subscription)
+        node.destroy_subscription(stream.subscription)
+    return published, wanted
+
+
+def test_real_time_stream_is_never_stamped_ahead_of_its_publication(client_node, pipeline):
+    published, wanted = stream_of(client_node, trajectory(client_node, points=[
+        point(k, time_from_start=duration_from_seconds(0.05 * k)) for k in range(20)]))
     assert all(published[stamp] >= stamp for stamp in wanted)
     spread = (max(published[s] for s in wanted) - min(published[s] for s in wanted)) * 1e-9
     assert 0.9 <= spread < 0.95 + 0.2  # paced over the trajectory's 0.95 s (the first late)
@@ -490,22 +505,14 @@ def test_paced_playback_spreads_the_points_over_the_scaled_duration(client_node,
     rate = 4.0
     assert ros_client.set_parameters_atomically(client_node, 'dynamics_node',
                                                 {'playback_rate': rate}).successful
-    stream = ros_client.TorqueCollector(client_node)
+    move = expected_move(0.5, 0.05)
     try:
-        prime(client_node, stream.subscription)
-        published = publication_times(client_node, stream)
-        move = expected_move(0.5, 0.05)
-        sent = trajectory(client_node, points=[
+        published, wanted = stream_of(client_node, trajectory(client_node, points=[
             point(k, positions=q, velocities=qd, accelerations=qdd,
                   time_from_start=duration_from_seconds(t))
             for k, (t, q, qd, qdd) in enumerate(zip(move.time, move.q.tolist(), move.qd.tolist(),
-                                                    move.qdd.tolist()))])
-        publish(client_node, sent)
-        wanted = ros_client.point_stamps(sent)
-        ros_client.wait_until(client_node, lambda: wanted <= set(published), TIMEOUT,
-                              'the paced torques')
+                                                    move.qdd.tolist()))]))
     finally:
-        client_node.destroy_subscription(stream.subscription)
         ros_client.set_parameters_atomically(client_node, 'dynamics_node', {'playback_rate': 1.0})
     times = sorted(published[s] for s in wanted)
     spread = (times[-1] - times[0]) * 1e-9

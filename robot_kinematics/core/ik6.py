@@ -68,7 +68,7 @@ intermediate value finite."""
 
 TURN = 2.0 * np.pi
 
-NEAR_SINGULAR = 1e-6
+NEAR_SINGULAR = 1e-3
 """A solution out of reach with the wrist point closer than this to the base axis (m), or
 ``|sin theta5|`` below it, is tried again with theta1 and the pitch of link 4 turned towards
 a reachable choice (:func:`_family`)."""
@@ -180,6 +180,11 @@ def solve_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = True,
         q, status = q.reshape(lead + (N_SOLUTIONS, 6)), status.reshape(lead + (N_SOLUTIONS,))
         position_error = position_error.reshape(lead + (N_SOLUTIONS,))
         orientation_error = orientation_error.reshape(lead + (N_SOLUTIONS,))
+    # The stretched or folded elbow within the conditioning of the pose: the clipped elbow still
+    # reproduces it to tolerance, so it reaches.
+    reached = ((status == IKStatus.OUT_OF_REACH) & (position_error <= tolerance)
+               & (orientation_error <= tolerance))
+    status[reached] = IKStatus.ELBOW_SINGULAR
     if arm.limited_joints:
         _fit_limits(arm, q, status, seed)
     return IKSolutions(q, status, position_error, orientation_error)

@@ -88,8 +88,11 @@ def torque_summary(node, settings: dict) -> list[dict]:
         duration = move_duration(settings['start'], settings['end'], speed, settings['profile'])
 
         def current():
-            return trajectories and abs(seconds_from_time(
-                trajectories[-1].points[-1].time_from_start) - duration) < 1e-6
+            if not trajectories:
+                return False
+            points = trajectories[-1].points
+            return (len(points) == paper.SAMPLES_PER_MOVE + 1
+                    and abs(seconds_from_time(points[-1].time_from_start) - duration) < 1e-6)
         ros_client.wait_until(node, current, TIMEOUT, f'the {speed:g} m/s trajectory')
         trajectory = trajectories[-1]
         profile = collector.for_trajectory(trajectory, TIMEOUT)
