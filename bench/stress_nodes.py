@@ -97,7 +97,7 @@ def fuzz_ik(node, table, process, rng):
     table.add('IK requests, fuzzed', process, IK_CASES, answered, rejected, wrong)
 
 
-def bad_trajectories(node, table, process, rng):
+def bad_trajectories(node, table, process):
     from builtin_interfaces.msg import Duration
     from robot_kinematics.ros import client as ros_client
     from robot_kinematics.ros.qos import VOLATILE
@@ -228,7 +228,7 @@ def main():
     table = Table()
     try:
         fuzz_ik(node, table, started['ik_service_node'], rng)
-        bad_trajectories(node, table, started['dynamics_node'], rng)
+        bad_trajectories(node, table, started['dynamics_node'])
         oversized(node, table, started['dynamics_node'])
         concurrent_clients(table, started['ik_service_node'], env)
     finally:

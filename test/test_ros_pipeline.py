@@ -421,7 +421,7 @@ def test_invalid_parameter_is_rejected_and_the_old_trajectory_kept(client_node, 
 
 
 def current_values(node, target):
-    client = ros_client._parameter_client(node, target, TIMEOUT)
+    client = ros_client.parameter_client(node, target, TIMEOUT)
     names = ['base_frame', 'lengths', 'start', 'end', 'peak_speed', 'profile', 'period',
              'elbow', 'max_samples', 'max_name_length']
     future = client.get_parameters(names)

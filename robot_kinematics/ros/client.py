@@ -89,7 +89,7 @@ def set_parameters(node, target: str, values: dict, timeout: float = 10.0) -> li
     Each is validated on its own, so a change valid only as a pair (swapping
     ``start`` and ``end``) needs :func:`set_parameters_atomically`.
     """
-    client = _parameter_client(node, target, timeout)
+    client = parameter_client(node, target, timeout)
     future = client.set_parameters([Parameter(name, value=v) for name, v in values.items()])
     wait_until(node, future.done, timeout, f'{target} to set {sorted(values)}')
     return list(future.result().results)
@@ -97,14 +97,15 @@ def set_parameters(node, target: str, values: dict, timeout: float = 10.0) -> li
 
 def set_parameters_atomically(node, target: str, values: dict, timeout: float = 10.0):
     """Set parameters of node ``target`` all at once or none; return the one result."""
-    client = _parameter_client(node, target, timeout)
+    client = parameter_client(node, target, timeout)
     future = client.set_parameters_atomically([Parameter(name, value=v)
                                                for name, v in values.items()])
     wait_until(node, future.done, timeout, f'{target} to set {sorted(values)} atomically')
     return future.result().result
 
 
-def _parameter_client(node, target: str, timeout: float) -> AsyncParameterClient:
+def parameter_client(node, target: str, timeout: float) -> AsyncParameterClient:
+    """Create a parameter client of node ``target`` once its services are up."""
     client = AsyncParameterClient(node, target)
     if not client.wait_for_services(timeout_sec=timeout):
         raise Timeout(f'the parameter services of {target} are not available')
