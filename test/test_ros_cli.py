@@ -56,11 +56,15 @@ def test_ros_solve_reports_a_refusal_with_its_reason(all_in_one):
 def test_ros_echo_torques_prints_rows(client_node, all_in_one):
     from robot_kinematics.ros import client as ros_client
     from robot_kinematics.ros.conversions import seconds_from_time
+    from rclpy.qos import QoSProfile
     from robot_kinematics.ros.qos import LATCHED
     from trajectory_msgs.msg import JointTrajectory
     trajectories = []
+    # Transient local like the publisher, but deep: no move is dropped before it is taken.
+    every_move = QoSProfile(depth=100, reliability=LATCHED.reliability,
+                            durability=LATCHED.durability)
     subscription = client_node.create_subscription(JointTrajectory, 'joint_trajectory',
-                                                   trajectories.append, LATCHED)
+                                                   trajectories.append, every_move)
     echo = subprocess.Popen([sys.executable, '-m', 'robot_kinematics', 'ros', 'echo-torques',
                              '--count', '3', '--json', '--timeout', '30'], env=all_in_one,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,

@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 from rcl_interfaces.msg import ParameterType
 from rclpy.duration import Duration as RclpyDuration
+from rclpy.qos import QoSProfile
 from robot_kinematics import paper
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.models import ThreeLinkArm
@@ -27,6 +28,8 @@ from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 ARM = ThreeLinkArm()
+EVERY_MOVE = QoSProfile(depth=100, reliability=LATCHED.reliability, durability=LATCHED.durability)
+"""Transient local like the trajectory node, but deep: no move is dropped before it is taken."""
 NAMES = ['joint_1', 'joint_2', 'joint_3']
 TIMEOUT = 20.0
 
@@ -56,7 +59,7 @@ def trajectories(client_node, pipeline):
     """Every trajectory_node publication from now on (the latched one first)."""
     received = []
     subscription = client_node.create_subscription(JointTrajectory, 'joint_trajectory',
-                                                   received.append, LATCHED)
+                                                   received.append, EVERY_MOVE)
     ros_client.wait_until(client_node, lambda: received, TIMEOUT, 'the latched trajectory')
     yield received
     client_node.destroy_subscription(subscription)
