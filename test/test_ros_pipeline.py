@@ -178,7 +178,7 @@ def test_speed_change_drives_the_dynamics_node_end_to_end(client_node, trajector
         assert nanoseconds(profile.header.stamp) == nanoseconds(trajectories[-1].header.stamp)
 
 
-def test_a_default_qos_publisher_feeds_the_dynamics_node(client_node, profiles):
+def test_a_default_qos_publisher_feeds_the_dynamics_node(client_node, pipeline, profiles):
     """Reliable and volatile: plain ``ros2 topic pub``, rclcpp and rclpy defaults, MoveIt."""
     sent = trajectory(client_node, points=[point(k, accelerations=[0.5, -0.2, 0.1])
                                            for k in range(4)])
@@ -189,7 +189,7 @@ def test_a_default_qos_publisher_feeds_the_dynamics_node(client_node, profiles):
                                          np.tile([0.5, -0.2, 0.1], (4, 1)), 0.1 * np.arange(4))
 
 
-def test_the_profile_holds_exactly_the_current_trajectory(client_node, profiles):
+def test_the_profile_holds_exactly_the_current_trajectory(client_node, pipeline, profiles):
     first = trajectory(client_node, points=[point(k) for k in range(5)])
     publish(client_node, first)
     profiles.for_trajectory(first, TIMEOUT)

@@ -21,7 +21,7 @@ import numpy.typing as npt
 from robot_kinematics.core.backend import ARRAY
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.planar import two_link_angles
-from robot_kinematics.core.validation import first_bad, rows, SampleError
+from robot_kinematics.core.validation import first_bad, preview, rows, SampleError
 
 ELBOWS = ('up', 'down')
 """Elbow branches: ``up`` is ``theta3 <= 0`` (elbow above the shoulder-tool line)."""
@@ -88,7 +88,7 @@ def joint_angles(arm: ThreeLinkArm, position: npt.ArrayLike, elbow: str = 'up') 
 
     """
     if elbow not in ELBOWS:
-        raise ValueError(f"elbow must be 'up' or 'down', got {elbow!r}")
+        raise ValueError(f'elbow must be one of {ELBOWS}, got {preview(elbow)}')
     position = rows(position, 'position', 3)
     l1, l2, l3 = arm.lengths
     reach = np.hypot(position[:, 0], position[:, 1])

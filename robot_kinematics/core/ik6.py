@@ -290,8 +290,8 @@ def _family(arm: SixLinkArm, n, a, p, flip: float, tolerance: float, xp):
     on_axis = radius < tolerance
     theta1 = xp.where(on_axis, _shoulder_yaw(arm, a, wrist[2], direct, np.pi, flip, tolerance,
                                              xp), direct)
-    up, down, flags = _in_arm_plane(arm, n, a, wrist, theta1, flip, tolerance, 0.0, xp)
-    out_of_reach, wrist_singular, elbow_singular, near_wrist = flags
+    up, down, (out_of_reach, wrist_singular, elbow_singular, near_wrist) = _in_arm_plane(
+        arm, n, a, wrist, theta1, flip, tolerance, 0.0, xp)
     retry = out_of_reach & ((radius < NEAR_SINGULAR) | near_wrist)
     if xp.any(retry):
         inputs = xp.take((*n, *a, *wrist, direct, radius, on_axis), retry)
@@ -300,13 +300,15 @@ def _family(arm: SixLinkArm, n, a, p, flip: float, tolerance: float, xp):
         window = xp.where(on_axis_, np.pi, xp.asin(xp.minimum(
             0.25 * tolerance / xp.maximum(radius_, tolerance), 1.0)))
         turned = _shoulder_yaw(arm, a_, wrist_[2], direct_, window, flip, tolerance, xp)
-        again = _in_arm_plane(arm, n_, a_, wrist_, turned, flip, tolerance, 0.25 * tolerance, xp)
-        up, down = xp.put(up, again[0], retry), xp.put(down, again[1], retry)
-        reached = xp.logical_not(again[2][0])
-        flags = xp.put(flags, [again[2][0], again[2][1] | (reached & again[2][3]), again[2][2],
-                               again[2][3]], retry)
-        out_of_reach, wrist_singular, elbow_singular, near_wrist = flags
-        on_axis = on_axis | xp.put([on_axis], [reached & (radius_ < NEAR_SINGULAR)], retry)[0]
+        up_, down_, (out_, wrist_singular_, elbow_singular_, near_wrist_) = _in_arm_plane(
+            arm, n_, a_, wrist_, turned, flip, tolerance, 0.25 * tolerance, xp)
+        # A turn that reached flags the singular set it was near.
+        reached = xp.logical_not(out_)
+        up, down = xp.put(up, up_, retry), xp.put(down, down_, retry)
+        out_of_reach, wrist_singular, elbow_singular, on_axis = xp.put(
+            (out_of_reach, wrist_singular, elbow_singular, on_axis),
+            (out_, wrist_singular_ | (reached & near_wrist_), elbow_singular_,
+             on_axis_ | (reached & (radius_ < NEAR_SINGULAR))), retry)
     # Codes are ordered by precedence, so the status is the largest that applies.
     status = IKStatus.OK
     for code, applies in ((IKStatus.OUT_OF_REACH, out_of_reach),
@@ -386,17 +388,21 @@ def _free_pitch(arm: SixLinkArm, wrist_r, wrist_h, around, flip: float, xp):
     scale = 2.0 * arm.l4 * reach
     wanted = reach * reach + arm.l4 ** 2 - _right_angle_target(arm)
     cos_offset = xp.clip(wanted / xp.where(scale > 0.0, scale, 1.0), -1.0, 1.0)
-    offset = xp.where(scale > 0.0, xp.atan2(xp.sqrt(1.0 - cos_offset * cos_offset), cos_offset),
-                      0.0)
+    offset = xp.where(scale > 0.0, _arccos(cos_offset, xp), 0.0)
     direction = xp.atan2(wrist_h, wrist_r)
-    plus = _turn_gap(direction + offset - around, xp)
-    minus = _turn_gap(direction - offset - around, xp)
-    return xp.where(abs(plus) <= abs(minus), plus, minus), direction + flip * offset
+    return _nearer_turn(direction, offset, around, TURN, xp), direction + flip * offset
 
 
-def _turn_gap(angle, xp):
-    """``angle`` modulo 2 pi, in [-pi, pi)."""
-    return angle - TURN * xp.floor(angle / TURN + 0.5)
+def _arccos(cosine, xp):
+    """``acos`` of a cosine already in [-1, 1], from the namespace's ``atan2``."""
+    return xp.atan2(xp.sqrt(1.0 - cosine * cosine), cosine)
+
+
+def _nearer_turn(centre, offset, around, period: float, xp):
+    """Signed turn from ``around`` to the nearer of ``centre +- offset``, modulo ``period``."""
+    plus, minus = (gap - period * xp.floor(gap / period + 0.5)
+                   for gap in (centre + offset - around, centre - offset - around))
+    return xp.where(abs(plus) <= abs(minus), plus, minus)
 
 
 def _shoulder_yaw(arm: SixLinkArm, a, wrist_h, around, window, flip: float, tolerance: float,
@@ -428,16 +434,8 @@ def _shoulder_yaw(arm: SixLinkArm, a, wrist_h, around, window, flip: float, tole
     a_r = abs(az) * xp.sqrt(xp.maximum(1.0 - sin_psi * sin_psi, 0.0)) / sin_psi_abs
     a_h = xp.sqrt(ax * ax + ay * ay)
     cos_offset = xp.clip(a_r / xp.maximum(a_h, tolerance), -1.0, 1.0)
-    offset = xp.atan2(xp.sqrt(1.0 - cos_offset * cos_offset), cos_offset)
-    heading = xp.atan2(ay, ax)
-    plus, minus = (_half_turn_gap(heading + sign * offset - around, xp) for sign in (1.0, -1.0))
-    gap = xp.where(abs(plus) <= abs(minus), plus, minus)
+    gap = _nearer_turn(xp.atan2(ay, ax), _arccos(cos_offset, xp), around, np.pi, xp)
     return around + xp.clip(gap, -window, window)
-
-
-def _half_turn_gap(angle, xp):
-    """``angle`` modulo pi, in [-pi/2, pi/2)."""
-    return angle - np.pi * xp.floor(angle / np.pi + 0.5)
 
 
 def _mirrored(q):

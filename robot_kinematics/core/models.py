@@ -15,6 +15,7 @@ import math
 import numpy as np
 
 from robot_kinematics.core.dh import DHChain
+from robot_kinematics.core.validation import preview
 
 HALF_PI = math.pi / 2
 
@@ -112,7 +113,8 @@ class ThreeLinkArm:
         for name in ('lengths', 'masses', 'actuator_inertias'):
             values = np.asarray(getattr(self, name), dtype=np.float64)
             if values.shape != (3,) or not np.isfinite(values).all() or (values < 0).any():
-                raise ValueError(f'{name} must be three finite numbers >= 0, got {values}')
+                raise ValueError(f'{name} must be three finite numbers >= 0, got '
+                                 f'{preview(values.ravel().tolist())}')
             object.__setattr__(self, name, tuple(float(v) for v in values))
         if self.lengths[1] <= 0.0 or self.lengths[2] <= 0.0:
             raise ValueError(f'l2 and l3 must be > 0 m, got {self.lengths[1:]}')
@@ -124,7 +126,8 @@ class ThreeLinkArm:
 
 def _check_names(names, n_joints: int) -> None:
     if len(names) != n_joints or len(set(names)) != n_joints or not all(names):
-        raise ValueError(f'joint_names must hold {n_joints} distinct names, got {list(names)}')
+        raise ValueError(f'joint_names must hold {n_joints} distinct names, got '
+                         f'{preview(list(names))}')
 
 
 def _check_limits(lower, upper, n_joints: int) -> None:

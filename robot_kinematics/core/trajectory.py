@@ -19,7 +19,7 @@ import numpy.typing as npt
 
 from robot_kinematics.core import arm3
 from robot_kinematics.core.models import ThreeLinkArm
-from robot_kinematics.core.validation import finite_array, SampleError
+from robot_kinematics.core.validation import finite_array, preview, SampleError
 
 PROFILES = ('quintic', 'trapezoid')
 """``quintic``: minimum jerk, ``sigma = 10 tau^3 - 15 tau^4 + 6 tau^5``.
@@ -57,7 +57,7 @@ def profile_shape(profile: str, tau: np.ndarray):
         rate = np.where(rising, accel * tau, np.where(falling, accel * left, peak))
         curvature = np.where(rising, accel, np.where(falling, -accel, 0.0))
         return sigma, rate, curvature, peak
-    raise ValueError(f'profile must be one of {PROFILES}, got {profile!r}')
+    raise ValueError(f'profile must be one of {PROFILES}, got {preview(profile)}')
 
 
 @dataclass(frozen=True)

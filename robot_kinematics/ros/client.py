@@ -172,8 +172,3 @@ class TorqueCollector:
         wait_until(self._node, lambda: len(self.messages) >= count, timeout,
                    f'{count} joint_torques messages (have {len(self.messages)})')
         return self.messages[:count]
-
-    def wait_for_publisher(self, timeout: float = 10.0) -> None:
-        """Spin until a publisher of the topic is matched."""
-        wait_until(self._node, lambda: self.subscription.get_publisher_count() > 0, timeout,
-                   f'a publisher on {self.subscription.topic_name}')

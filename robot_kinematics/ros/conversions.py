@@ -85,7 +85,7 @@ def seed_positions(seed: JointState, joint_names) -> np.ndarray | None:
         raise ValueError('the seed contains NaN or infinite positions')
     if not seed.name:
         return positions
-    if sorted(seed.name) != sorted(joint_names):
+    if len(seed.name) != len(joint_names) or sorted(seed.name) != sorted(joint_names):
         raise ValueError(f'seed joints {preview(list(seed.name))} are not {list(joint_names)}')
     order = [list(seed.name).index(name) for name in joint_names]
     return positions[order]

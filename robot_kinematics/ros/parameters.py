@@ -51,11 +51,19 @@ class Spec:
         return descriptor
 
 
-def declare(node, specs: dict) -> dict:
-    """Declare every parameter of ``specs``; return their current values by name."""
+def manage(node, specs: dict, build, apply):
+    """
+    Declare ``specs``, build from their values and keep later changes going through ``build``.
+
+    Returns what the start-up values built (raising what ``build`` raises on
+    them); each accepted change hands what it built to ``apply``.
+    """
     for name, spec in specs.items():
         node.declare_parameter(name, spec.default, spec.descriptor())
-    return current_values(node, specs)
+    values = current_values(node, specs)
+    built = build(values)
+    _guard(node, specs, build, apply, values)
+    return built
 
 
 def current_values(node, specs: dict) -> dict:
@@ -67,7 +75,7 @@ def _plain(value):
     return tuple(value) if isinstance(value, (list, tuple, array)) else value
 
 
-def guard(node, specs: dict, build, apply, built_from: dict) -> None:
+def _guard(node, specs: dict, build, apply, built_from: dict) -> None:
     """
     Validate changes to ``specs`` with ``build`` and hand what it built to ``apply``.
 

@@ -82,9 +82,7 @@ class DynamicsNode(Node):
 
     def __init__(self, **kwargs):
         super().__init__('dynamics_node', **kwargs)
-        values = parameters.declare(self, PARAMETERS)
-        self._model = build_model(values)
-        parameters.guard(self, PARAMETERS, build_model, self._use, values)
+        self._model = parameters.manage(self, PARAMETERS, build_model, self._use)
         self._torque_publisher = self.create_publisher(JointTorques, 'joint_torques', STREAM)
         self._profile_publisher = self.create_publisher(JointTorqueProfile,
                                                         'joint_torque_profile', LATCHED)

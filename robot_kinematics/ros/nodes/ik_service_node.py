@@ -55,9 +55,7 @@ class IKServiceNode(Node):
 
     def __init__(self, **kwargs):
         super().__init__('ik_service_node', **kwargs)
-        values = parameters.declare(self, PARAMETERS)
-        self._solver = build_solver(values)
-        parameters.guard(self, PARAMETERS, build_solver, self._use, values)
+        self._solver = parameters.manage(self, PARAMETERS, build_solver, self._use)
         self._service = self.create_service(SolveIK, 'solve_ik', self._solve, qos_profile=SERVICE)
         runner.watch_namesakes(self)
 

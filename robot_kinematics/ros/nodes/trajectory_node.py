@@ -58,13 +58,10 @@ class TrajectoryNode(Node):
 
     def __init__(self, **kwargs):
         super().__init__('trajectory_node', **kwargs)
-        values = parameters.declare(self, PARAMETERS)
-        built = build_move(values)
         self._trajectory_publisher = self.create_publisher(JointTrajectory, 'joint_trajectory',
                                                            LATCHED)
         self._path_publisher = self.create_publisher(Path, 'tool_path', LATCHED)
-        self._publish(built)
-        parameters.guard(self, PARAMETERS, build_move, self._publish, values)
+        self._publish(parameters.manage(self, PARAMETERS, build_move, self._publish))
         runner.watch_namesakes(self)
 
     def _publish(self, built: dict) -> None:
