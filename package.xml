@@ -13,6 +13,8 @@
 
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <!-- robot-kinematics figures -->
+  <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>rclpy</exec_depend>
   <exec_depend>ament_index_python</exec_depend>
   <exec_depend>builtin_interfaces</exec_depend>
@@ -31,6 +33,8 @@
   <test_depend>ament_pep257</test_depend>
   <test_depend>python3-hypothesis</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <!-- test/test_urdf.py: Pinocchio reads the URDFs -->
+  <test_depend>pinocchio</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
 
   <export>

@@ -1,0 +1,294 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+The two arms as URDF, and the 3-link arm read back from a URDF.
+
+Units: m, rad, kg, kg m^2. Frames follow REP 199: ``base_link`` at the base,
+``link_i`` turning with joint i, ``tool0`` at the tool point. A joint with no
+finite limit is ``continuous``; the paper gives no effort or velocity limits,
+so a limited joint's ``effort`` and ``velocity`` are 0 (unknown).
+
+6-link arm (SPEC 1): joint i's origin is the fixed part of the previous DH
+link, ``T_z(d_{i-1}) T_x(a_{i-1}) R_x(alpha_{i-1})``, and it turns about its
+own z; ``tool0`` is the fixed part of link 6, so the URDF's ``base_link`` to
+``tool0`` transform is ``A_1 ... A_6``. No inertials: the paper gives none.
+
+3-link arm (SPEC 2): joint 1 turns about z, joints 2 and 3 about -y (so that
+a positive angle lifts the x axis, the arm's reach), at heights and lengths
+``l1, l2, l3``; each point mass is the inertial of its link, at the link's
+far end, with zero rotational inertia. URDF has no actuator (rotor)
+inertia and no gravity: they are parameters of the dynamics.
+"""
+
+from dataclasses import dataclass, replace
+import math
+import xml.etree.ElementTree as ElementTree
+
+from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
+from robot_kinematics.core.validation import preview
+
+MAX_DESCRIPTION_LENGTH = 1_000_000
+"""Longest URDF text read, characters."""
+
+MATCH_TOLERANCE = 1e-9
+"""Largest difference from the paper's structure accepted in a read URDF, m or rad."""
+
+VISUAL_RADIUS = 0.02
+"""Radius of the cylinders drawn along the links, m."""
+
+_MOVABLE = ('revolute', 'continuous')
+
+
+@dataclass(frozen=True)
+class _Joint:
+    name: str
+    kind: str
+    parent: str
+    child: str
+    xyz: tuple = (0.0, 0.0, 0.0)
+    rpy: tuple = (0.0, 0.0, 0.0)
+    axis: tuple = (0.0, 0.0, 1.0)
+    limits: tuple | None = None
+
+
+@dataclass(frozen=True)
+class _Link:
+    name: str
+    segment_ends: tuple = ()
+    """Corners of the polyline drawn from the link's origin, link frame, m."""
+    mass: float | None = None
+    mass_xyz: tuple = (0.0, 0.0, 0.0)
+
+
+def six_link_urdf(arm: SixLinkArm = SixLinkArm()) -> str:
+    """Write the URDF of the 6-link arm, ``base_link`` to ``tool0`` equal to ``A_1 ... A_6``."""
+    chain = arm.chain
+    links = [_Link('base_link')]
+    joints = []
+    for i, name in enumerate(chain.joint_names):
+        d, a = chain.d[i], chain.a[i]
+        links.append(_Link(f'link_{i + 1}', ((0.0, 0.0, d), (a, 0.0, d))))
+        previous = (0.0, 0.0, 0.0) if i == 0 else (chain.a[i - 1], 0.0, chain.d[i - 1])
+        twist = 0.0 if i == 0 else chain.alpha[i - 1]
+        limited = arm.lower[i] > -math.inf or arm.upper[i] < math.inf
+        joints.append(_Joint(name, 'revolute' if limited else 'continuous', links[i].name,
+                             links[i + 1].name, previous, (twist, 0.0, 0.0),
+                             limits=(arm.lower[i], arm.upper[i]) if limited else None))
+    joints.append(_Joint('tool0_joint', 'fixed', links[-1].name, 'tool0',
+                         (chain.a[-1], 0.0, chain.d[-1]), (chain.alpha[-1], 0.0, 0.0)))
+    links.append(_Link('tool0'))
+    return _write('six_link_arm', links, joints)
+
+
+def three_link_urdf(arm: ThreeLinkArm = ThreeLinkArm()) -> str:
+    """Write the URDF of the 3-link arm, its point masses as the links' inertials."""
+    l1, l2, l3 = arm.lengths
+    ends = ((0.0, 0.0, l1), (l2, 0.0, 0.0), (l3, 0.0, 0.0))
+    links = [_Link('base_link')] + [
+        _Link(f'link_{i + 1}', (end,), arm.masses[i], end) for i, end in enumerate(ends)]
+    axes = ((0.0, 0.0, 1.0), (0.0, -1.0, 0.0), (0.0, -1.0, 0.0))
+    origins = ((0.0, 0.0, 0.0),) + ends[:2]
+    joints = [_Joint(name, 'continuous', links[i].name, links[i + 1].name, origins[i],
+                     axis=axes[i]) for i, name in enumerate(arm.joint_names)]
+    joints.append(_Joint('tool0_joint', 'fixed', 'link_3', 'tool0', ends[2]))
+    links.append(_Link('tool0'))
+    return _write('three_link_arm', links, joints)
+
+
+def _number(value: float) -> str:
+    return repr(float(value) + 0.0)  # the shortest text that reads back the same; no -0.0
+
+
+def _numbers(values) -> str:
+    return ' '.join(_number(v) for v in values)
+
+
+def _write(robot_name: str, links: list, joints: list) -> str:
+    robot = ElementTree.Element('robot', name=robot_name)
+    material = ElementTree.SubElement(robot, 'material', name='link_grey')
+    ElementTree.SubElement(material, 'color', rgba='0.6 0.6 0.65 1')
+    for link in links:
+        element = ElementTree.SubElement(robot, 'link', name=link.name)
+        _visuals(element, link)
+        if link.mass is not None:
+            inertial = ElementTree.SubElement(element, 'inertial')
+            ElementTree.SubElement(inertial, 'origin', xyz=_numbers(link.mass_xyz),
+                                   rpy='0.0 0.0 0.0')
+            ElementTree.SubElement(inertial, 'mass', value=_number(link.mass))
+            ElementTree.SubElement(inertial, 'inertia', ixx='0.0', ixy='0.0', ixz='0.0',
+                                   iyy='0.0', iyz='0.0', izz='0.0')
+    for joint in joints:
+        element = ElementTree.SubElement(robot, 'joint', name=joint.name, type=joint.kind)
+        ElementTree.SubElement(element, 'parent', link=joint.parent)
+        ElementTree.SubElement(element, 'child', link=joint.child)
+        ElementTree.SubElement(element, 'origin', xyz=_numbers(joint.xyz),
+                               rpy=_numbers(joint.rpy))
+        if joint.kind != 'fixed':
+            ElementTree.SubElement(element, 'axis', xyz=_numbers(joint.axis))
+        if joint.limits is not None:
+            ElementTree.SubElement(element, 'limit', lower=_number(joint.limits[0]),
+                                   upper=_number(joint.limits[1]), effort='0', velocity='0')
+    ElementTree.indent(robot)
+    return '<?xml version="1.0"?>\n' + ElementTree.tostring(robot, encoding='unicode') + '\n'
+
+
+def _visuals(element, link: _Link) -> None:
+    """Draw a cylinder along each axis-aligned segment of ``link`` and a sphere at its mass."""
+    corner = (0.0, 0.0, 0.0)
+    for end in link.segment_ends:
+        length = max(abs(e - c) for e, c in zip(end, corner))
+        if length > 0.0:
+            along_x = end[0] != corner[0]
+            middle = tuple((e + c) / 2 for e, c in zip(end, corner))
+            rpy = (0.0, math.pi / 2, 0.0) if along_x else (0.0, 0.0, 0.0)
+            visual = ElementTree.SubElement(element, 'visual')
+            ElementTree.SubElement(visual, 'origin', xyz=_numbers(middle), rpy=_numbers(rpy))
+            geometry = ElementTree.SubElement(visual, 'geometry')
+            ElementTree.SubElement(geometry, 'cylinder', radius=_number(VISUAL_RADIUS),
+                                   length=_number(length))
+            ElementTree.SubElement(visual, 'material', name='link_grey')
+        corner = end
+    if link.mass:
+        visual = ElementTree.SubElement(element, 'visual')
+        ElementTree.SubElement(visual, 'origin', xyz=_numbers(link.mass_xyz), rpy='0.0 0.0 0.0')
+        geometry = ElementTree.SubElement(visual, 'geometry')
+        ElementTree.SubElement(geometry, 'sphere', radius=_number(2 * VISUAL_RADIUS))
+        ElementTree.SubElement(visual, 'material', name='link_grey')
+    if link.name == 'base_link':
+        visual = ElementTree.SubElement(element, 'visual')
+        ElementTree.SubElement(visual, 'origin', xyz=_numbers((0.0, 0.0, -VISUAL_RADIUS)),
+                               rpy='0.0 0.0 0.0')
+        geometry = ElementTree.SubElement(visual, 'geometry')
+        side = _number(6 * VISUAL_RADIUS)
+        ElementTree.SubElement(geometry, 'box', size=f'{side} {side} {_number(2 * VISUAL_RADIUS)}')
+        ElementTree.SubElement(visual, 'material', name='link_grey')
+
+
+def three_link_from_urdf(text: str, arm: ThreeLinkArm = ThreeLinkArm(),
+                         max_length: int = MAX_DESCRIPTION_LENGTH) -> ThreeLinkArm:
+    """
+    Read the 3-link arm's lengths, masses and joint names from a URDF.
+
+    The URDF must have the structure of :func:`three_link_urdf` (link and
+    joint names, visuals and limits are free); ``arm`` gives what URDF does
+    not hold (actuator inertias, gravity).
+
+    Raises
+    ------
+    ValueError
+        Naming the first element that differs from the paper's arm.
+
+    """
+    if not isinstance(text, str) or len(text) > max_length:
+        size = len(text) if isinstance(text, str) else type(text).__name__
+        raise ValueError(f'the robot description must be a URDF text of at most {max_length} '
+                         f'characters, got {size}')
+    if '<!DOCTYPE' in text or '<!ENTITY' in text:
+        raise ValueError('the robot description must not declare a DOCTYPE or entities')
+    try:
+        robot = ElementTree.fromstring(text)
+    except ElementTree.ParseError as error:
+        raise ValueError(f'the robot description is not XML: {error}') from None
+    if robot.tag != 'robot':
+        raise ValueError(f'the robot description must be a <robot>, got <{preview(robot.tag)}>')
+    chain = _serial_chain(robot)
+    kinds = [joint.get('type') for joint in chain]
+    if len(chain) != 4 or not all(k in _MOVABLE for k in kinds[:3]) or kinds[3] != 'fixed':
+        raise ValueError(f'the 3-link arm is three revolute joints and a fixed tool joint in '
+                         f'one chain; this URDF has {preview(kinds)}')
+    lengths = (_vector(chain[1], 'origin', 'xyz')[2], _vector(chain[2], 'origin', 'xyz')[0],
+               _vector(chain[3], 'origin', 'xyz')[0])
+    links = {link.get('name'): link for link in robot.iter('link')}
+    children = [links[joint.find('child').get('link')] for joint in chain[:3]]
+    masses = tuple(_mass(link) for link in children)
+    read = replace(arm, lengths=lengths, masses=masses,
+                   joint_names=tuple(joint.get('name') for joint in chain[:3]))
+    expected = ElementTree.fromstring(three_link_urdf(read))
+    expected_links = {link.get('name'): link for link in expected.iter('link')}
+    for joint, wanted in zip(chain, _serial_chain(expected)):
+        for tag, attribute in (('origin', 'xyz'), ('origin', 'rpy'), ('axis', 'xyz')):
+            if joint.get('type') != 'fixed' or tag == 'origin':
+                _compare(f'joint {joint.get("name")} {tag} {attribute}',
+                         _vector(joint, tag, attribute), _vector(wanted, tag, attribute))
+    for link, name in zip(children, ('link_1', 'link_2', 'link_3')):
+        wanted = expected_links[name].find('inertial')
+        inertial = link.find('inertial')
+        if inertial is None:
+            continue  # no inertial: a massless link, and the expected mass is 0 too
+        for attribute in ('xyz', 'rpy'):
+            _compare(f'link {link.get("name")} inertial origin {attribute}',
+                     _vector(inertial, 'origin', attribute), _vector(wanted, 'origin', attribute))
+        _compare(f'link {link.get("name")} inertia (point mass)', _inertia(inertial), (0.0,) * 6)
+    return read
+
+
+def _serial_chain(robot) -> list:
+    """Return the joints from the root link to the last, checking that they form one chain."""
+    joints = list(robot.iter('joint'))
+    by_parent = {}
+    for joint in joints:
+        parent, child = joint.find('parent'), joint.find('child')
+        if parent is None or child is None or not joint.get('name'):
+            raise ValueError(f'joint {preview(joint.get("name"))} needs a name, parent and child')
+        by_parent.setdefault(parent.get('link'), []).append(joint)
+    children = {joint.find('child').get('link') for joint in joints}
+    declared = {link.get('name') for link in robot.iter('link')}
+    if not children <= declared:
+        raise ValueError(f'joints name undeclared links: {preview(sorted(children - declared))}')
+    roots = [link.get('name') for link in robot.iter('link') if link.get('name') not in children]
+    if len(roots) != 1:
+        raise ValueError(f'the robot description must have one root link, got {preview(roots)}')
+    chain, link = [], roots[0]
+    while link in by_parent:
+        if len(by_parent[link]) > 1:
+            raise ValueError(f'link {preview(link)} has {len(by_parent[link])} child joints; '
+                             f'the 3-link arm is one serial chain')
+        chain.append(by_parent[link][0])
+        link = chain[-1].find('child').get('link')
+        if len(chain) > len(joints):
+            raise ValueError('the joints of the robot description form a loop')
+    if len(chain) != len(joints):
+        raise ValueError('the 3-link arm is one serial chain; some joints are not on it')
+    return chain
+
+
+def _vector(element, tag: str, attribute: str) -> tuple[float, ...]:
+    """Read ``<tag attribute="x y z">`` of ``element``, URDF's defaults when it is absent."""
+    default = '1 0 0' if tag == 'axis' else '0 0 0'
+    child = element.find(tag)
+    text = default if child is None else child.get(attribute, default)
+    try:
+        values = tuple(float(v) for v in text.split())
+    except ValueError:
+        values = ()
+    if len(values) != 3 or not all(math.isfinite(v) for v in values):
+        raise ValueError(f'{element.tag} {preview(element.get("name"))}: {tag} {attribute} '
+                         f'must be three finite numbers, got {preview(text)}')
+    return values
+
+
+def _mass(link) -> float:
+    inertial = link.find('inertial')
+    mass = None if inertial is None else inertial.find('mass')
+    if mass is None:
+        return 0.0
+    try:
+        return float(mass.get('value', ''))
+    except ValueError:
+        raise ValueError(f'link {preview(link.get("name"))}: mass must be a number, got '
+                         f'{preview(mass.get("value"))}') from None
+
+
+def _inertia(inertial) -> tuple[float, ...]:
+    inertia = inertial.find('inertia')
+    names = ('ixx', 'ixy', 'ixz', 'iyy', 'iyz', 'izz')
+    try:
+        return tuple(0.0 if inertia is None else float(inertia.get(n, '0')) for n in names)
+    except ValueError:
+        raise ValueError('an inertia must hold numbers') from None
+
+
+def _compare(what: str, actual, expected) -> None:
+    if any(not abs(a - e) <= MATCH_TOLERANCE for a, e in zip(actual, expected)):
+        raise ValueError(f"{what} is {_numbers(actual)}; the paper's 3-link arm needs "
+                         f'{_numbers(expected)}')
