@@ -19,6 +19,8 @@ setup(
         (share + '/config', glob('config/*.yaml')),
         (share + '/launch', glob('launch/*.py')),
         (share + '/msg_examples', glob('msg_examples/*.yaml')),
+        (share + '/urdf', glob('urdf/*.urdf')),
+        (share + '/rviz', glob('rviz/*.rviz')),
     ],
     install_requires=['setuptools'],
     zip_safe=True,
@@ -32,6 +34,7 @@ setup(
             'ik_service_node = robot_kinematics.ros.entry:ik_service_node',
             'trajectory_node = robot_kinematics.ros.entry:trajectory_node',
             'dynamics_node = robot_kinematics.ros.entry:dynamics_node',
+            'description_node = robot_kinematics.ros.entry:description_node',
         ],
     },
 )

@@ -21,9 +21,11 @@ import sys
 import numpy as np
 
 from robot_kinematics.core.dh import forward_kinematics
-from robot_kinematics.core.models import SixLinkArm
+from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
 from robot_kinematics.core.rotations import quaternions_from_matrices
 from robot_kinematics.ros import processes
+
+NAMES = list(ThreeLinkArm().joint_names)
 
 IK_CASES = 2000
 TRAJECTORY_CASES = 300
@@ -107,9 +109,9 @@ def bad_trajectories(node, table, process):
                           'the dynamics node')
     before = log_count(process)
     makers = [
-        lambda: {'joint_names': ['joint_1', 'joint_2', 'elbow']},
+        lambda: {'joint_names': [*NAMES[:2], 'elbow']},
         lambda: {'joint_names': [f'j{i}' for i in range(1000)]},
-        lambda: {'joint_names': ['joint_1', 'joint_1', 'joint_3']},
+        lambda: {'joint_names': [NAMES[0], NAMES[0], NAMES[2]]},
         lambda: {'points': []},
         lambda: {'points': [JointTrajectoryPoint(positions=[float('nan')] * 3,
                                                  velocities=[0.0] * 3,
@@ -124,8 +126,7 @@ def bad_trajectories(node, table, process):
     ]
     for k in range(TRAJECTORY_CASES):
         fields = makers[k % len(makers)]()
-        message = JointTrajectory(joint_names=fields.get('joint_names', ['joint_1', 'joint_2',
-                                                                         'joint_3']),
+        message = JointTrajectory(joint_names=fields.get('joint_names', NAMES),
                                   points=fields.get('points', [JointTrajectoryPoint(
                                       positions=[0.1] * 3, velocities=[0.0] * 3,
                                       accelerations=[0.0] * 3)]))
@@ -156,7 +157,7 @@ def oversized(node, table, process):
         for k, point in enumerate(points):
             point.time_from_start.sec, point.time_from_start.nanosec = divmod(k * 1_000_000,
                                                                               1_000_000_000)
-        message = JointTrajectory(joint_names=['joint_1', 'joint_2', 'joint_3'], points=points)
+        message = JointTrajectory(joint_names=NAMES, points=points)
         message.header.stamp = node.get_clock().now().to_msg()
         publisher.publish(message)
         if count == 100_000:

@@ -1,6 +1,6 @@
 # Copyright 2026 The robot_kinematics authors
 # SPDX-License-Identifier: Apache-2.0
-"""Start ik_service_node, trajectory_node and dynamics_node with the shipped parameters."""
+"""Start the four nodes (IK, trajectory, dynamics, description) with the shipped parameters."""
 
 import os
 
@@ -17,8 +17,8 @@ def generate_launch_description():
     params = LaunchConfiguration('params_file')
     return LaunchDescription([
         DeclareLaunchArgument('params_file', default_value=default_params,
-                              description='ROS params file for the three nodes'),
+                              description='ROS params file for the nodes'),
         *[Node(package='robot_kinematics', executable=name, name=name, parameters=[params],
                output='screen')
-          for name in ('ik_service_node', 'trajectory_node', 'dynamics_node')],
+          for name in ('ik_service_node', 'trajectory_node', 'dynamics_node', 'description_node')],
     ])

@@ -1,6 +1,6 @@
 # Positions only: the dynamics node derives velocities and accelerations by second-order
 # finite differences (numpy.gradient) and logs that it did.
-joint_names: [joint_1, joint_2, joint_3]
+joint_names: [three_link_joint_1, three_link_joint_2, three_link_joint_3]
 points:
   - {positions: [0.0, 0.8, -1.2], time_from_start: {sec: 0, nanosec: 0}}
   - {positions: [0.01, 0.801, -1.2005], time_from_start: {sec: 0, nanosec: 200000000}}

@@ -7,7 +7,7 @@ An editable pip install puts the package on ``sys.path`` and its console
 scripts in ``bin/``, but not the files ros2cli looks for under a prefix of
 ``AMENT_PREFIX_PATH``: the resource-index marker
 (``share/ament_index/resource_index/packages/robot_kinematics``),
-``share/robot_kinematics/`` (package.xml, config, launch, msg_examples) and
+``share/robot_kinematics/`` (package.xml, config, launch, msg_examples, urdf, rviz) and
 ``lib/robot_kinematics/<executable>``. This links them to the source tree and
 to ``bin/``, so that ``ros2 pkg prefix``, ``ros2 run`` and ``ros2 launch`` find
 the package with ``AMENT_PREFIX_PATH=.venv``. Idempotent.
@@ -19,8 +19,9 @@ import pathlib
 import sys
 
 PACKAGE = 'robot_kinematics'
-SHARED = ('package.xml', 'config', 'launch', 'msg_examples')
-EXECUTABLES = ('ik_service_node', 'trajectory_node', 'dynamics_node', 'robot-kinematics')
+SHARED = ('package.xml', 'config', 'launch', 'msg_examples', 'urdf', 'rviz')
+EXECUTABLES = ('ik_service_node', 'trajectory_node', 'dynamics_node', 'description_node',
+               'robot-kinematics')
 
 
 def link(path: pathlib.Path, target: pathlib.Path) -> None:

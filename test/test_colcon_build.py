@@ -35,11 +35,14 @@ def workspace(tmp_path_factory):
 
 def test_both_packages_install_their_executables_and_data(workspace):
     lib = workspace / 'robot_kinematics' / 'lib' / 'robot_kinematics'
-    for executable in ('ik_service_node', 'trajectory_node', 'dynamics_node', 'robot-kinematics'):
+    for executable in ('ik_service_node', 'trajectory_node', 'dynamics_node', 'description_node',
+                       'robot-kinematics'):
         assert (lib / executable).is_file(), executable
     share = workspace / 'robot_kinematics' / 'share' / 'robot_kinematics'
     for data in ('package.xml', 'config/robot_kinematics.yaml',
-                 'launch/robot_kinematics.launch.py', 'msg_examples/solve_ik_table1.yaml'):
+                 'launch/robot_kinematics.launch.py', 'launch/display.launch.py',
+                 'msg_examples/solve_ik_table1.yaml', 'urdf/three_link_arm.urdf',
+                 'rviz/display.rviz'):
         assert (share / data).is_file(), data
     index = workspace / 'robot_kinematics' / 'share' / 'ament_index' / 'resource_index'
     assert (index / 'packages' / 'robot_kinematics').is_file()

@@ -13,6 +13,7 @@ import sys
 import time
 
 import pytest
+from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.ros import client as ros_client, processes
 
 MOMENTS = 30
@@ -41,7 +42,9 @@ def start(ros_domain, name, *ros_arguments):
     ('trajectory_node', 'period:=1e-9', 'period'),
     ('dynamics_node', 'playback_rate:=-1.0', 'playback_rate'),
     ('dynamics_node', 'playback_rate:=1', "'playback_rate'"),
-    ('dynamics_node', 'masses:=[-1.0,1.0,1.0]', 'masses must be'),
+    ('dynamics_node', 'actuator_inertias:=[-1.0,1.0,1.0]', 'actuator_inertias must be'),
+    ('description_node', 'masses:=[-1.0,1.0,1.0]', 'masses must be'),
+    ('description_node', 'lengths:=[0.0,0.0,1.0]', 'l2 and l3 must be > 0'),
 ])
 def test_bad_start_up_parameters_give_one_line_and_status_1(ros_domain, name, argument, words):
     process = start(ros_domain, name, '-p', argument)
@@ -122,7 +125,7 @@ def test_sigterm_during_a_long_burst_stops_within_a_second(client_node, ros_doma
     try:
         ros_client.wait_until(client_node, lambda: publisher.get_subscription_count() > 0, 30.0,
                               'the dynamics node')
-        publisher.publish(JointTrajectory(joint_names=['joint_1', 'joint_2', 'joint_3'], points=[
+        publisher.publish(JointTrajectory(joint_names=list(ThreeLinkArm().joint_names), points=[
             JointTrajectoryPoint(positions=[0.1, 0.2, -0.3], velocities=[0.0] * 3,
                                  accelerations=[0.0] * 3,
                                  time_from_start=duration_from_seconds(k * 1e-3))

@@ -67,7 +67,7 @@ def test_solve_ik_examples(client_node, nodes, name, code):
 @pytest.mark.parametrize('name, words', [
     ('joint_trajectory_three_points.yaml', 'publishing the torques of a 3-point trajectory'),
     ('joint_trajectory_positions_only.yaml', 'derived them from the positions'),
-    ('joint_trajectory_unknown_joint.yaml', "unknown ['elbow']; missing ['joint_3']"),
+    ('joint_trajectory_unknown_joint.yaml', "unknown ['elbow']; missing ['three_link_joint_3']"),
 ])
 def test_joint_trajectory_examples(client_node, nodes, name, words):
     """Published as plain ``ros2 topic pub`` does: reliable, volatile (no QoS flags)."""

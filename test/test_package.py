@@ -32,16 +32,24 @@ def test_params_file_holds_the_model_defaults():
     assert [ik[k] for k in ('l1', 'l2', 'l3', 'l4', 'le')] == [arm6.l1, arm6.l2, arm6.l3,
                                                                arm6.l4, arm6.le]
     arm3 = ThreeLinkArm()
+    described = params['description_node']['ros__parameters']
+    assert tuple(described['lengths']) == arm3.lengths
+    assert tuple(described['masses']) == arm3.masses
+    assert tuple(described['joint_names']) == arm3.joint_names
     dynamics = params['dynamics_node']['ros__parameters']
-    assert tuple(dynamics['lengths']) == arm3.lengths
-    assert tuple(dynamics['masses']) == arm3.masses
     assert tuple(dynamics['actuator_inertias']) == arm3.actuator_inertias
     assert dynamics['gravity'] == arm3.gravity
-    assert params['trajectory_node']['ros__parameters']['lengths'] == dynamics['lengths']
+
+
+def test_the_3_link_geometry_is_a_parameter_of_one_node_only():
+    from robot_kinematics.ros.nodes import description_node, dynamics_node, trajectory_node
+    for module in (dynamics_node, trajectory_node):
+        assert not {'lengths', 'masses', 'joint_names'} & set(module.PARAMETERS)
+    assert {'lengths', 'masses', 'joint_names'} <= set(description_node.PARAMETERS)
 
 
 ROS_FREE = ('robot_kinematics.core', 'robot_kinematics.paper', 'robot_kinematics.report',
-            'robot_kinematics.cli')
+            'robot_kinematics.figures', 'robot_kinematics.cli')
 """Modules that must load no ROS package, directly or through what they import."""
 
 
@@ -97,10 +105,12 @@ def test_the_venv_is_an_ament_prefix_for_both_packages():
         assert (prefix / 'share' / package / 'package.xml').is_file(), package
     share = prefix / 'share' / 'robot_kinematics'
     for data in ('config/robot_kinematics.yaml', 'launch/robot_kinematics.launch.py',
-                 'msg_examples/solve_ik_table1.yaml'):
+                 'launch/display.launch.py', 'msg_examples/solve_ik_table1.yaml',
+                 'urdf/three_link_arm.urdf', 'urdf/six_link_arm.urdf', 'rviz/display.rviz'):
         assert (share / data).is_file(), data
     lib = prefix / 'lib' / 'robot_kinematics'
-    for executable in ('ik_service_node', 'trajectory_node', 'dynamics_node', 'robot-kinematics'):
+    for executable in ('ik_service_node', 'trajectory_node', 'dynamics_node', 'description_node',
+                       'robot-kinematics'):
         assert (lib / executable).is_file() and os.access(lib / executable, os.X_OK), executable
     done = subprocess.run([str(lib / 'robot-kinematics'), 'fk', '--joints', '0', '0', '0', '0',
                            '0', '0', '--json'], capture_output=True, text=True, check=True)

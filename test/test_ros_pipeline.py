@@ -30,7 +30,7 @@ from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 ARM = ThreeLinkArm()
 EVERY_MOVE = QoSProfile(depth=100, reliability=LATCHED.reliability, durability=LATCHED.durability)
 """Transient local like the trajectory node, but deep: no move is dropped before it is taken."""
-NAMES = ['joint_1', 'joint_2', 'joint_3']
+NAMES = ['three_link_joint_1', 'three_link_joint_2', 'three_link_joint_3']
 TIMEOUT = 20.0
 
 
@@ -312,9 +312,9 @@ def test_term_topics_carry_the_terms_in_effort(client_node, pipeline):
 
 
 BAD_TRAJECTORIES = [
-    ({'names': ('joint_1', 'joint_2', 'elbow')}, "unknown ['elbow']; missing ['joint_3']"),
-    ({'names': ('joint_1', 'joint_2', 'joint_2')}, "repeated ['joint_2']"),
-    ({'names': ('joint_1', 'joint_2')}, 'names 2 joints'),
+    ({'names': (*NAMES[:2], 'elbow')}, f"unknown ['elbow']; missing ['{NAMES[2]}']"),
+    ({'names': (*NAMES[:2], NAMES[1])}, f"repeated ['{NAMES[1]}']"),
+    ({'names': NAMES[:2]}, 'names 2 joints'),
     ({'names': [f'j{k}' for k in range(1000)]}, 'names 1000 joints'),
     ({'points': []}, 'no points'),
     ({'points': [point(0, positions=[0.1, 0.2])]}, 'point 0 has 2 positions'),
@@ -425,8 +425,8 @@ def test_invalid_parameter_is_rejected_and_the_old_trajectory_kept(client_node, 
 
 def current_values(node, target):
     client = ros_client.parameter_client(node, target, TIMEOUT)
-    names = ['base_frame', 'lengths', 'start', 'end', 'peak_speed', 'profile', 'period',
-             'elbow', 'max_samples', 'max_name_length']
+    names = ['base_frame', 'start', 'end', 'peak_speed', 'profile', 'period', 'elbow',
+             'max_samples', 'max_name_length']
     future = client.get_parameters(names)
     ros_client.wait_until(node, future.done, TIMEOUT, 'the parameters')
     values = {}
@@ -455,14 +455,14 @@ def test_an_unchanged_parameter_load_republishes_nothing(client_node, trajectori
     assert count_after(client_node, trajectories, seen) == 0
 
 
-def test_a_ten_parameter_load_republishes_once(client_node, trajectories):
+def test_a_nine_parameter_load_republishes_once(client_node, trajectories):
     values = current_values(client_node, 'trajectory_node')
     changed = dict(values, peak_speed=0.7 if values['peak_speed'] != 0.7 else 0.6,
                    period=0.02 if values['period'] != 0.02 else 0.01)
     seen = len(trajectories)
     results = ros_client.set_parameters(client_node, 'trajectory_node', changed)
     try:
-        assert len(results) == 10 and all(result.successful for result in results)
+        assert len(results) == 9 and all(result.successful for result in results)
         assert count_after(client_node, trajectories, seen) == 1
         expected = straight_line(ARM, paper.LINE_START, paper.LINE_END, changed['peak_speed'],
                                  changed['period'])
@@ -489,12 +489,11 @@ def test_start_and_end_swap_atomically(client_node, trajectories):
 
 
 @pytest.mark.parametrize('change, words', [
-    ({'masses': [20.0, -6.6, 7.5]}, 'masses'),
-    ({'lengths': [0.0, 0.4]}, 'lengths must hold 3'),
+    ({'actuator_inertias': [5.0, -2.0, 0.8]}, 'actuator_inertias must be'),
+    ({'actuator_inertias': [5.0, 2.0]}, 'actuator_inertias must hold 3'),
     ({'playback_rate': -1.0}, 'playback_rate'),
     ({'playback_rate': float('inf')}, 'playback_rate'),
     ({'playback_rate': 1e-9}, 'playback_rate'),
-    ({'joint_names': ['a', 'a', 'b']}, 'read-only'),
 
     ({'max_points': 0}, 'max_points'),
 ])

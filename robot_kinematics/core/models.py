@@ -20,8 +20,8 @@ from robot_kinematics.core.validation import preview
 HALF_PI = math.pi / 2
 
 
-def _joint_names(n: int) -> tuple[str, ...]:
-    return tuple(f'joint_{i}' for i in range(1, n + 1))
+def _joint_names(n: int, prefix: str = '') -> tuple[str, ...]:
+    return tuple(f'{prefix}joint_{i}' for i in range(1, n + 1))
 
 
 @dataclass(frozen=True)
@@ -107,7 +107,7 @@ class ThreeLinkArm:
     masses: tuple[float, float, float] = (20.0, 6.6, 7.5)
     actuator_inertias: tuple[float, float, float] = (5.654609, 2.004699, 0.8237586)
     gravity: float = 9.81
-    joint_names: tuple[str, ...] = field(default=_joint_names(3))
+    joint_names: tuple[str, ...] = field(default=_joint_names(3, 'three_link_'))
 
     def __post_init__(self):
         for name in ('lengths', 'masses', 'actuator_inertias'):

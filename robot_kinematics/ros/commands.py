@@ -16,6 +16,7 @@ from robot_kinematics import report
 from robot_kinematics.core.dynamics import TERM_NAMES
 from robot_kinematics.ros import client as ros_client, conversions, runner
 from robot_kinematics.ros.conversions import seconds_from_time
+from robot_kinematics.ros.nodes.description_node import DescriptionNode
 from robot_kinematics.ros.nodes.dynamics_node import DynamicsNode
 from robot_kinematics.ros.nodes.ik_service_node import IKServiceNode
 from robot_kinematics.ros.nodes.trajectory_node import TrajectoryNode
@@ -76,7 +77,7 @@ def echo_torques(joint: int, count: int, timeout: float, as_json: bool):
 
 
 def up(ros_arguments) -> int:
-    """Run the three nodes in one process until Ctrl-C or SIGTERM."""
-    return runner.run(IKServiceNode, TrajectoryNode, DynamicsNode,
+    """Run the four nodes in one process until Ctrl-C or SIGTERM."""
+    return runner.run(IKServiceNode, TrajectoryNode, DynamicsNode, DescriptionNode,
                       args=['robot-kinematics', '--ros-args', *ros_arguments],
                       program='robot-kinematics ros up')

@@ -91,10 +91,10 @@ def seed_positions(seed: JointState, joint_names) -> np.ndarray | None:
     return positions[order]
 
 
-def joint_state(header: Header, names, positions=(), efforts=()) -> JointState:
-    """Build a JointState with the given names, positions (rad) and efforts (N m)."""
+def joint_state(header: Header, names, positions=(), efforts=(), velocities=()) -> JointState:
+    """Build a JointState with the given names, positions (rad), efforts (N m), rad/s."""
     return JointState(header=header, name=list(names), position=array('d', positions),
-                      effort=array('d', efforts))
+                      velocity=array('d', velocities), effort=array('d', efforts))
 
 
 def trajectory_message(header: Header, joint_names, move: LineTrajectory) -> JointTrajectory:

@@ -13,7 +13,7 @@ import importlib
 import signal
 import sys
 
-NODES = ('ik_service_node', 'trajectory_node', 'dynamics_node')
+NODES = ('ik_service_node', 'trajectory_node', 'dynamics_node', 'description_node')
 
 
 def run(name: str, args=None) -> int:
@@ -36,6 +36,11 @@ def trajectory_node() -> int:
 def dynamics_node() -> int:
     """Run ``dynamics_node``."""
     return run('dynamics_node')
+
+
+def description_node() -> int:
+    """Run ``description_node``."""
+    return run('description_node')
 
 
 if __name__ == '__main__':

@@ -10,12 +10,17 @@ trajectory it publishes at once the whole breakdown as one latched
 plays it back as a live stream: one ``joint_torques``
 (``robot_kinematics_msgs/JointTorques``) per point and, per term and only
 while subscribed, a ``sensor_msgs/JointState`` on ``joint_torques/<term>``
-with the torques in ``effort``. Points are stamped at the trajectory's start
-plus their ``time_from_start`` and, in real time, published when the node's
-clock reaches that stamp. Units: rad, rad/s, rad/s^2, N m.
+with the torques in ``effort``, and a ``joint_states`` (``sensor_msgs/JointState``:
+positions, velocities, the total torque as effort) for ``robot_state_publisher``
+and RViz. Points are stamped at the trajectory's start plus their
+``time_from_start`` and, in real time, published when the node's clock reaches
+that stamp. The arm's geometry, point masses and joint names come from
+``robot_description`` (:mod:`robot_kinematics.ros.description`); a new arm
+recomputes the last trajectory. Units: rad, rad/s, rad/s^2, N m.
 """
 
 from collections import deque
+from dataclasses import replace
 
 import numpy as np
 from rclpy.clock import Clock, ClockType
@@ -23,7 +28,7 @@ from rclpy.node import Node
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.validation import preview, shorten
-from robot_kinematics.ros import conversions, parameters, runner
+from robot_kinematics.ros import conversions, description, parameters, runner
 from robot_kinematics.ros.parameters import Spec
 from robot_kinematics.ros.qos import LATCHED, STREAM, VOLATILE
 from robot_kinematics_msgs.msg import JointTorqueProfile, JointTorques
@@ -34,14 +39,14 @@ PAPER = ThreeLinkArm()
 SLOWEST_RATE = 1e-3
 """Slowest paced playback, a thousandth of real time."""
 PARAMETERS = {
-    'joint_names': Spec(list(PAPER.joint_names), 'names of joints 1..3', read_only=True),
-    'lengths': Spec(list(PAPER.lengths), 'l1 (shoulder height), l2, l3, m'),
-    'masses': Spec(list(PAPER.masses), 'point masses m1, m2, m3 at the link ends, kg'),
-    'actuator_inertias': Spec(list(PAPER.actuator_inertias), 'Ia1, Ia2, Ia3, kg m^2'),
+    'actuator_inertias': Spec(list(PAPER.actuator_inertias), 'Ia1, Ia2, Ia3, kg m^2 (not in '
+                                                             'URDF)'),
     'gravity': Spec(PAPER.gravity, 'gravity along -z, m/s^2', 0.0, 100.0),
     'playback_rate': Spec(1.0, 'pace of the joint_torques stream: 1 real time, 2 twice as '
                                f'fast, 0 every point at once; else at least {SLOWEST_RATE}',
                           0.0, 1000.0),
+    'loop_playback': Spec(False, 'play the last trajectory again, stamped anew, each time its '
+                                 'playback ends (for RViz)'),
     'max_points': Spec(100_000, 'largest accepted trajectory, points', 1, 10_000_000),
     'max_name_length': Spec(256, 'longest accepted frame id or joint name, characters', 1,
                             65_536),
@@ -61,20 +66,21 @@ LARGE = 10_000
 operating system once it is gone (:func:`~robot_kinematics.ros.runner.release_memory`)."""
 
 
-def build_model(values: dict) -> dict:
-    """Build the arm and playback limits of a full parameter set; ValueError if they do not fit."""
-    joint_names = parameters.names(values['joint_names'], 'joint_names', 3,
-                                   values['max_name_length'])
-    arm = ThreeLinkArm(lengths=parameters.floats(values['lengths'], 'lengths', 3),
-                       masses=parameters.floats(values['masses'], 'masses', 3),
-                       actuator_inertias=parameters.floats(values['actuator_inertias'],
-                                                           'actuator_inertias', 3),
-                       gravity=values['gravity'], joint_names=joint_names)
+def build_model(values: dict, described: ThreeLinkArm) -> dict:
+    """
+    Build the arm and playback limits of a full parameter set; ValueError if they do not fit.
+
+    ``described`` gives the geometry, masses and joint names; the parameters
+    add what URDF does not hold (actuator inertias, gravity).
+    """
+    arm = replace(described, actuator_inertias=parameters.floats(
+        values['actuator_inertias'], 'actuator_inertias', 3), gravity=values['gravity'])
     if 0.0 < values['playback_rate'] < SLOWEST_RATE:
         raise ValueError(f'playback_rate must be 0 (every point at once) or at least '
                          f'{SLOWEST_RATE}, got {values["playback_rate"]:g}')
     return {'arm': arm, **{name: values[name] for name in (
-        'playback_rate', 'max_points', 'max_name_length', 'max_playback_duration')}}
+        'playback_rate', 'loop_playback', 'max_points', 'max_name_length',
+        'max_playback_duration')}}
 
 
 class DynamicsNode(Node):
@@ -82,13 +88,18 @@ class DynamicsNode(Node):
 
     def __init__(self, **kwargs):
         super().__init__('dynamics_node', **kwargs)
-        self._model = parameters.manage(self, PARAMETERS, build_model, self._use)
+        self._described = PAPER
+        self._model = parameters.manage(self, PARAMETERS,
+                                        lambda values: build_model(values, self._described),
+                                        self._use)
+        self._state_publisher = self.create_publisher(JointState, 'joint_states', STREAM)
         self._torque_publisher = self.create_publisher(JointTorques, 'joint_torques', STREAM)
         self._profile_publisher = self.create_publisher(JointTorqueProfile,
                                                         'joint_torque_profile', LATCHED)
         self._term_publishers = {name: self.create_publisher(JointState, f'joint_torques/{name}',
                                                              STREAM) for name in TERM_NAMES}
         self._playback = None
+        self._last_move = None
         self._timer = self.create_timer(TICK_NS[0] * 1e-9, self._play)
         self._timer.cancel()
         # Runs after the callback that held a large message has let it go.
@@ -102,11 +113,23 @@ class DynamicsNode(Node):
         self._trajectory_subscriptions = [
             self.create_subscription(JointTrajectory, 'joint_trajectory', self._on_trajectory,
                                      qos) for qos in (LATCHED, VOLATILE)]
+        description.follow(self, self._use_arm)
         runner.watch_namesakes(self)
 
     def _use(self, model: dict) -> None:
         self._model = model
         self.get_logger().info(f'dynamics parameters updated: {model}')
+
+    def _use_arm(self, arm: ThreeLinkArm) -> None:
+        """Take a new described arm and recompute the last trajectory's torques with it."""
+        renamed = arm.joint_names != self._described.joint_names
+        self._described = arm
+        self._model = build_model(parameters.current_values(self, PARAMETERS), arm)
+        if self._last_move is not None and renamed:
+            self.get_logger().warning('the new robot_description renames the joints; the last '
+                                      'trajectory names the old ones and is not recomputed')
+        elif self._last_move is not None:
+            self._guarded(self._breakdown, self._last_move)
 
     def _on_trajectory(self, trajectory: JointTrajectory, info) -> None:
         identity = (info['source_timestamp'], info['publication_sequence_number'])
@@ -115,25 +138,42 @@ class DynamicsNode(Node):
         self._seen.append(identity)
         if max(len(trajectory.points), len(trajectory.header.frame_id)) >= LARGE:
             self._release_timer.reset()
+        self._last_move = None
+        self._guarded(lambda message: self._breakdown(self._read(message)), trajectory)
+
+    def _guarded(self, work, argument) -> None:
         try:
-            self._accept(trajectory)
+            work(argument)
         except ValueError as error:
             self.get_logger().warning(f'rejected a trajectory: {shorten(str(error), 500)}')
         except Exception as error:  # a subscription callback must not end the node
             if self.context.ok():
                 self.get_logger().error(f'failed on a trajectory: {shorten(repr(error), 500)}')
 
-    def _accept(self, trajectory: JointTrajectory) -> None:
+    def _read(self, trajectory: JointTrajectory) -> dict:
+        """Check a trajectory against the limits; return its arrays, in the arm's joint order."""
         model = self._model
-        arm, rate = model['arm'], model['playback_rate']
         frame_id = trajectory.header.frame_id
         if len(frame_id) > model['max_name_length']:
             raise ValueError(f'its frame_id has {len(frame_id)} characters, more than '
                              f'max_name_length ({model["max_name_length"]}): {preview(frame_id)}')
-        time, q, qd, qdd, derived = conversions.trajectory_arrays(trajectory, arm.joint_names,
-                                                                  model['max_points'])
+        time, q, qd, qdd, derived = conversions.trajectory_arrays(
+            trajectory, model['arm'].joint_names, model['max_points'])
+        if derived:
+            self.get_logger().info('the trajectory has no velocities and accelerations: derived '
+                                   'them from the positions by finite differences')
+        start = conversions.trajectory_start_ns(trajectory.header,
+                                                self.get_clock().now().nanoseconds,
+                                                float(time[-1]))
+        return {'frame_id': frame_id, 'start': start, 'time': time, 'q': q, 'qd': qd,
+                'qdd': qdd}
+
+    def _breakdown(self, move: dict) -> None:
+        """Publish the torque profile of ``move`` and start playing back its stream."""
+        model = self._model
+        arm, rate = model['arm'], model['playback_rate']
+        time, start = move['time'], move['start']
         now = self.get_clock().now().nanoseconds
-        start = conversions.trajectory_start_ns(trajectory.header, now, float(time[-1]))
         stamps = start + np.round(time * conversions.NANOSECONDS).astype(np.int64)
         # Paced playback starts at the trajectory's start, or now if that has passed, so that
         # in real time a point is never published before its stamp.
@@ -144,17 +184,16 @@ class DynamicsNode(Node):
                              f'later than max_playback_duration '
                              f'({model["max_playback_duration"]:g} s)')
         with np.errstate(all='ignore'):  # overflow is reported below, not as a warning
-            terms = joint_torque_terms(arm, q, qd, qdd)
+            terms = joint_torque_terms(arm, move['q'], move['qd'], move['qdd'])
         if not np.isfinite(terms.total).all():
             raise ValueError('its torques overflow (velocities or accelerations too large)')
-        if derived:
-            self.get_logger().info('the trajectory has no velocities and accelerations: derived '
-                                   'them from the positions by finite differences')
         names = list(arm.joint_names)
         self._profile_publisher.publish(conversions.torque_profile_message(
-            start, frame_id, names, time, terms))
-        self._playback = {'frame_id': frame_id, 'names': names,
+            start, move['frame_id'], names, time, terms))
+        self._last_move = move
+        self._playback = {'frame_id': move['frame_id'], 'names': names,
                           'rows': conversions.torque_rows(terms),
+                          'positions': move['q'].tolist(), 'velocities': move['qd'].tolist(),
                           'stamps': stamps, 'due': due, 'next': 0}
         self.get_logger().info(f'publishing the torques of a {len(time)}-point trajectory')
         self._timer.timer_period_ns = TICK_NS[0]
@@ -179,6 +218,10 @@ class DynamicsNode(Node):
             if count >= LARGE:
                 self._release_timer.reset()
             self.get_logger().info(f'played back the torques of a {count}-point trajectory')
+            if (self._model['loop_playback'] and self._model['playback_rate'] > 0.0
+                    and self._last_move is not None):
+                now = self.get_clock().now().nanoseconds
+                self._guarded(self._breakdown, {**self._last_move, 'start': now})
         elif due is not None:
             wait = int(due[playback['next']]) - now
             self._timer.timer_period_ns = min(max(wait, TICK_NS[0]), TICK_NS[1])
@@ -197,6 +240,9 @@ class DynamicsNode(Node):
                                                  playback['frame_id'], playback['names'],
                                                  playback['rows'], k)
             self._torque_publisher.publish(message)
+            self._state_publisher.publish(conversions.joint_state(
+                message.header, message.joint_names, playback['positions'][k],
+                message.total, playback['velocities'][k]))
             for name, publisher in watched.items():
                 publisher.publish(conversions.joint_state(message.header, message.joint_names,
                                                           efforts=getattr(message, name)))

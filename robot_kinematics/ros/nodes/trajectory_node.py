@@ -6,7 +6,9 @@
 Publishes ``joint_trajectory`` (positions, velocities, accelerations) and
 ``tool_path`` (``nav_msgs/Path``), both latched; regenerates and republishes
 once after each accepted parameter change that alters a value, and rejects a
-change that gives no valid move (keeping the last one). Units: m, m/s, s, rad.
+change that gives no valid move (keeping the last one). The arm's geometry and
+joint names come from ``robot_description`` (:mod:`robot_kinematics.ros.description`);
+a new arm regenerates the move. Units: m, m/s, s, rad.
 """
 
 from nav_msgs.msg import Path
@@ -15,7 +17,8 @@ from robot_kinematics import paper
 from robot_kinematics.core.arm3 import ELBOWS
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.trajectory import MAX_SAMPLES, PROFILES, straight_line
-from robot_kinematics.ros import conversions, parameters, runner
+from robot_kinematics.core.validation import shorten
+from robot_kinematics.ros import conversions, description, parameters, runner
 from robot_kinematics.ros.parameters import Spec
 from robot_kinematics.ros.qos import LATCHED
 from std_msgs.msg import Header
@@ -23,9 +26,6 @@ from trajectory_msgs.msg import JointTrajectory
 
 PARAMETERS = {
     'base_frame': Spec('base_link', 'frame of the tool path (REP 105)'),
-    'joint_names': Spec(list(ThreeLinkArm().joint_names), 'names of joints 1..3',
-                        read_only=True),
-    'lengths': Spec(list(ThreeLinkArm().lengths), 'l1 (shoulder height), l2, l3, m'),
     'start': Spec(list(paper.LINE_START), 'start point P1, m, base frame'),
     'end': Spec(list(paper.LINE_END), 'end point P2, m, base frame'),
     'peak_speed': Spec(paper.PEAK_SPEEDS[0], 'highest tool speed, m/s', 1e-6, 1e3),
@@ -39,13 +39,9 @@ PARAMETERS = {
 }
 
 
-def build_move(values: dict) -> dict:
-    """Build the sampled move of a full parameter set; ValueError when there is none."""
-    joint_names = parameters.names(values['joint_names'], 'joint_names', 3,
-                                   values['max_name_length'])
+def build_move(values: dict, arm: ThreeLinkArm) -> dict:
+    """Build the sampled move of a full parameter set and arm; ValueError when there is none."""
     frame = parameters.frame(values['base_frame'], 'base_frame', values['max_name_length'])
-    arm = ThreeLinkArm(lengths=parameters.floats(values['lengths'], 'lengths', 3),
-                       joint_names=joint_names)
     move = straight_line(arm, parameters.floats(values['start'], 'start', 3),
                          parameters.floats(values['end'], 'end', 3), values['peak_speed'],
                          values['period'], values['profile'], values['elbow'],
@@ -61,8 +57,22 @@ class TrajectoryNode(Node):
         self._trajectory_publisher = self.create_publisher(JointTrajectory, 'joint_trajectory',
                                                            LATCHED)
         self._path_publisher = self.create_publisher(Path, 'tool_path', LATCHED)
-        self._publish(parameters.manage(self, PARAMETERS, build_move, self._publish))
+        self._arm = ThreeLinkArm()
+        self._publish(parameters.manage(self, PARAMETERS,
+                                        lambda values: build_move(values, self._arm),
+                                        self._publish))
+        description.follow(self, self._use_arm)
         runner.watch_namesakes(self)
+
+    def _use_arm(self, arm: ThreeLinkArm) -> None:
+        self._arm = arm
+        try:
+            built = build_move(parameters.current_values(self, PARAMETERS), arm)
+        except ValueError as error:
+            self.get_logger().warning(f'the new arm has no valid move for these parameters, '
+                                      f'the last trajectory stays: {shorten(str(error), 300)}')
+            return
+        self._publish(built)
 
     def _publish(self, built: dict) -> None:
         header = Header(stamp=self.get_clock().now().to_msg(), frame_id=built['frame'])

@@ -1,0 +1,39 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Following the 3-link arm's ``robot_description``, its one source of geometry.
+
+``trajectory_node`` and ``dynamics_node`` both read the arm's lengths, point
+masses and joint names from the ``robot_description`` topic (``std_msgs/String``,
+reliable and transient local, as ``robot_state_publisher`` and
+``description_node`` publish it). Until a description arrives they use the
+paper's arm; a description that is not the paper's structure is refused with a
+warning naming what differs, and the node keeps the arm it has.
+"""
+
+from robot_kinematics.core.models import ThreeLinkArm
+from robot_kinematics.core.urdf import MAX_DESCRIPTION_LENGTH, three_link_from_urdf
+from robot_kinematics.core.validation import shorten
+from robot_kinematics.ros.qos import LATCHED
+from std_msgs.msg import String
+
+TOPIC = 'robot_description'
+
+
+def follow(node, use) -> None:
+    """Call ``use(arm)`` with the 3-link arm of each new ``robot_description`` that differs."""
+    state = {'arm': ThreeLinkArm()}
+
+    def on_description(message: String) -> None:
+        try:
+            arm = three_link_from_urdf(message.data, max_length=MAX_DESCRIPTION_LENGTH)
+        except ValueError as error:
+            node.get_logger().warning(f'refused a robot_description: {shorten(str(error), 500)}')
+            return
+        if arm != state['arm']:
+            state['arm'] = arm
+            node.get_logger().info(f'robot_description: lengths {arm.lengths} m, masses '
+                                   f'{arm.masses} kg, joints {list(arm.joint_names)}')
+            use(arm)
+
+    node.create_subscription(String, TOPIC, on_description, LATCHED)

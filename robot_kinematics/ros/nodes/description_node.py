@@ -1,0 +1,55 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+``description_node``: the 3-link arm's URDF on ``robot_description``.
+
+Publishes the URDF of :func:`~robot_kinematics.core.urdf.three_link_urdf`
+(``std_msgs/String``, reliable, transient local, as ``robot_state_publisher``
+does) from its parameters, and once more after each accepted change. It is
+the one place where the arm's geometry is set: ``trajectory_node`` and
+``dynamics_node`` follow it. Units: m, kg.
+"""
+
+from rclpy.node import Node
+from robot_kinematics.core.models import ThreeLinkArm
+from robot_kinematics.core.urdf import three_link_urdf
+from robot_kinematics.ros import description, parameters, runner
+from robot_kinematics.ros.parameters import Spec
+from robot_kinematics.ros.qos import LATCHED
+from std_msgs.msg import String
+
+PAPER = ThreeLinkArm()
+PARAMETERS = {
+    'joint_names': Spec(list(PAPER.joint_names), 'names of joints 1..3'),
+    'lengths': Spec(list(PAPER.lengths), 'l1 (shoulder height), l2, l3, m'),
+    'masses': Spec(list(PAPER.masses), 'point masses m1, m2, m3 at the link ends, kg'),
+    'max_name_length': Spec(256, 'longest accepted joint name, characters', 1, 65_536),
+}
+
+
+def build_description(values: dict) -> str:
+    """Write the URDF of a full parameter set; ValueError if they give no arm."""
+    return three_link_urdf(ThreeLinkArm(
+        lengths=parameters.floats(values['lengths'], 'lengths', 3),
+        masses=parameters.floats(values['masses'], 'masses', 3),
+        joint_names=parameters.names(values['joint_names'], 'joint_names', 3,
+                                     values['max_name_length'])))
+
+
+class DescriptionNode(Node):
+    """Publishes the arm's URDF on start-up and once after each accepted change."""
+
+    def __init__(self, **kwargs):
+        super().__init__('description_node', **kwargs)
+        self._publisher = self.create_publisher(String, description.TOPIC, LATCHED)
+        self._publish(parameters.manage(self, PARAMETERS, build_description, self._publish))
+        runner.watch_namesakes(self)
+
+    def _publish(self, urdf: str) -> None:
+        self._publisher.publish(String(data=urdf))
+        self.get_logger().info(f'published robot_description ({len(urdf)} characters)')
+
+
+def main(args=None) -> int:
+    """Run ``description_node`` until shutdown; return the exit status."""
+    return runner.run(DescriptionNode, args=args, program='description_node')

@@ -1,0 +1,159 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+description_node -> trajectory_node and dynamics_node over real Fast DDS.
+
+The 3-link arm's geometry is set once, on ``description_node``; the move and
+its torques must both follow. The dynamics node's ``joint_states`` must carry
+each point's state and total torque for robot_state_publisher.
+"""
+
+from dataclasses import replace
+import time
+
+import numpy as np
+import pytest
+from robot_kinematics import paper
+from robot_kinematics.core.arm3 import tool_position
+from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
+from robot_kinematics.core.models import ThreeLinkArm
+from robot_kinematics.core.urdf import three_link_urdf
+from robot_kinematics.ros import client as ros_client
+from robot_kinematics.ros.conversions import nanoseconds, profile_terms
+from robot_kinematics.ros.qos import LATCHED, STREAM
+from sensor_msgs.msg import JointState
+from std_msgs.msg import String
+from test_ros_pipeline import EVERY_MOVE, point, prime, publish, trajectory
+from trajectory_msgs.msg import JointTrajectory
+
+TIMEOUT = 20.0
+PAPER = ThreeLinkArm()
+
+
+@pytest.fixture(scope='module')
+def nodes(launch, client_node):
+    started = {'description': launch('description_node'),
+               'trajectory': launch('trajectory_node'),
+               'dynamics': launch('dynamics_node', '-p', 'playback_rate:=0.0')}
+    ros_client.wait_until(client_node, lambda: all(
+        name in client_node.get_node_names()
+        for name in ('description_node', 'trajectory_node', 'dynamics_node')), TIMEOUT,
+        'the three nodes')
+    return started
+
+
+@pytest.fixture
+def trajectories(client_node, nodes):
+    received = []
+    subscription = client_node.create_subscription(JointTrajectory, 'joint_trajectory',
+                                                   received.append, EVERY_MOVE)
+    ros_client.wait_until(client_node, lambda: received, TIMEOUT, 'the latched trajectory')
+    yield received
+    client_node.destroy_subscription(subscription)
+
+
+def on_the_line(arm, message) -> bool:
+    """Tell whether ``arm``'s tool, at the trajectory's positions, is on the paper's line."""
+    q = np.array([p.positions for p in message.points])
+    tool = tool_position(arm, q)
+    start, end = np.array(paper.LINE_START), np.array(paper.LINE_END)
+    direction = (end - start) / np.linalg.norm(end - start)
+    offset = tool - start
+    off_line = offset - np.outer(offset @ direction, direction)
+    return bool(np.abs(off_line).max() < 1e-9 and np.allclose(tool[[0, -1]], [start, end],
+                                                              atol=1e-9))
+
+
+def breakdown_of(arm, message) -> dict:
+    columns = [np.array([getattr(p, field) for p in message.points])
+               for field in ('positions', 'velocities', 'accelerations')]
+    terms = joint_torque_terms(arm, *columns)
+    return {**{name: getattr(terms, name) for name in TERM_NAMES}, 'total': terms.total}
+
+
+def test_setting_the_geometry_once_moves_both_the_trajectory_and_the_torques(
+        client_node, trajectories):
+    profiles = ros_client.ProfileCollector(client_node)
+    arm = replace(PAPER, lengths=(0.1, 0.45, 0.4), masses=(1.0, 5.0, 4.0))
+    result = ros_client.set_parameters_atomically(client_node, 'description_node', {
+        'lengths': list(arm.lengths), 'masses': list(arm.masses)}, TIMEOUT)
+    try:
+        assert result.successful, result.reason
+        ros_client.wait_until(client_node, lambda: on_the_line(arm, trajectories[-1]), TIMEOUT,
+                              'the trajectory of the new arm')
+        move = trajectories[-1]
+        assert not on_the_line(PAPER, move)
+        expected = breakdown_of(arm, move)
+
+        def consistent():
+            matching = [p for p in profiles.profiles
+                        if p.header.stamp == move.header.stamp
+                        and len(p.time_from_start) == len(move.points)]
+            if not matching:
+                return False
+            received = profile_terms(matching[-1])
+            return all(np.allclose(received[name], expected[name], rtol=0, atol=1e-12)
+                       for name in expected)
+        ros_client.wait_until(client_node, consistent, TIMEOUT,
+                              "the torques of the new arm's trajectory")
+    finally:
+        ros_client.set_parameters_atomically(client_node, 'description_node', {
+            'lengths': list(PAPER.lengths), 'masses': list(PAPER.masses)}, TIMEOUT)
+        ros_client.wait_until(client_node, lambda: on_the_line(PAPER, trajectories[-1]),
+                              TIMEOUT, "the paper's trajectory again")
+        client_node.destroy_subscription(profiles.subscription)
+
+
+def test_a_description_of_another_structure_is_refused_and_the_arm_kept(
+        client_node, nodes, trajectories):
+    flipped = three_link_urdf(replace(PAPER, lengths=(0.2, 0.4, 0.3))).replace(
+        '<axis xyz="0.0 -1.0 0.0" />', '<axis xyz="0.0 1.0 0.0" />', 1)
+    publisher = client_node.create_publisher(String, 'robot_description', LATCHED)
+    seen = len(trajectories)
+    try:
+        ros_client.wait_until(client_node, lambda: publisher.get_subscription_count() >= 2,
+                              TIMEOUT, 'the description followers')
+        publisher.publish(String(data=flipped))
+        refused = "joint three_link_joint_2 axis xyz is 0.0 1.0 0.0; the paper's 3-link arm"
+
+        def logged():
+            return all(refused in nodes[name].log_path.read_text()
+                       for name in ('trajectory', 'dynamics'))
+        ros_client.wait_until(client_node, logged, TIMEOUT, 'both nodes to refuse it')
+    finally:
+        client_node.destroy_publisher(publisher)
+    deadline = time.monotonic() + 1.0
+    while time.monotonic() < deadline:
+        ros_client.executor_for(client_node).spin_once(timeout_sec=0.05)
+    assert len(trajectories) == seen and on_the_line(PAPER, trajectories[-1])
+    assert all(process.poll() is None for process in nodes.values())
+
+
+def test_joint_states_carry_each_points_state_and_total_torque(client_node, nodes):
+    states = []
+    subscription = client_node.create_subscription(JointState, 'joint_states', states.append,
+                                                   STREAM)
+    try:
+        prime(client_node, subscription)
+        states.clear()
+        points = [point(k, positions=[0.1 * k, 0.5, -0.4], velocities=[0.2, -0.1 * k, 0.3],
+                        accelerations=[0.5, 0.1, -0.2 * k]) for k in range(5)]
+        message = trajectory(client_node, points=points)
+        start = nanoseconds(message.header.stamp)
+        stamps = [start + nanoseconds(p.time_from_start) for p in points]
+
+        def ours():  # another trajectory's playback may share the topic
+            return {nanoseconds(state.header.stamp): state for state in states
+                    if nanoseconds(state.header.stamp) in stamps}
+        publish(client_node, message)
+        ros_client.wait_until(client_node, lambda: len(ours()) == 5, TIMEOUT, 'five states')
+        total = breakdown_of(PAPER, message)['total']
+        received = ours()
+        for k, stamp in enumerate(stamps):
+            state = received[stamp]
+            assert list(state.name) == list(PAPER.joint_names)
+            assert list(state.position) == points[k].positions.tolist()
+            assert list(state.velocity) == points[k].velocities.tolist()
+            np.testing.assert_allclose(state.effort, total[k], rtol=0, atol=1e-12)
+    finally:
+        client_node.destroy_subscription(subscription)
