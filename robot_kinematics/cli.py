@@ -1,7 +1,7 @@
 # Copyright 2026 The robot_kinematics authors
 # SPDX-License-Identifier: Apache-2.0
 """
-The ``robot-kinematics`` command line: fk, ik, trajectory, torques, experiment.
+The ``robot-kinematics`` command line: fk, ik, trajectory, torques, experiment, urdf, figures.
 
 Angles are radians unless a flag says ``-deg``; tables label their units and
 ``--json`` prints SI values under self-describing keys (README, "JSON output").
@@ -23,6 +23,7 @@ from robot_kinematics.core.ik6 import IKStatus, rank_by_seed, solve_ik
 from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
 from robot_kinematics.core.rotations import pose_matrices, quaternions_from_matrices
 from robot_kinematics.core.trajectory import PROFILES, straight_line
+from robot_kinematics.core.urdf import six_link_urdf, three_link_urdf
 
 
 class NoSolution(ValueError):
@@ -153,6 +154,28 @@ def _torques(args):
     return f'joint {args.joint} torque terms\n' + report.table(header, rows, '{:.4f}')
 
 
+def _urdf(args):
+    count = 5 if args.arm == 'six-link' else 3
+    if args.lengths is not None and len(args.lengths) != count:
+        raise ValueError(f'--lengths of the {args.arm} arm takes {count} numbers, got '
+                         f'{len(args.lengths)}')
+    if args.arm == 'six-link':
+        if args.masses is not None:
+            raise ValueError('--masses is for the three-link arm (the paper gives the six-link '
+                             'arm none)')
+        lengths = dict(zip(('l1', 'l2', 'l3', 'l4', 'le'), args.lengths or ()))
+        return six_link_urdf(SixLinkArm(**lengths)).rstrip('\n')
+    arm = ThreeLinkArm()
+    return three_link_urdf(ThreeLinkArm(lengths=args.lengths or arm.lengths,
+                                        masses=args.masses or arm.masses)).rstrip('\n')
+
+
+def _figures(args):
+    from robot_kinematics import figures
+    written = figures.write_all(args.out)
+    return '\n'.join(str(path) for path in written)
+
+
 def _experiment(args):
     pose, solutions = paper.table1()
     table1 = {'q_deg': list(paper.TABLE1_Q_DEG), 'T_base_tool': pose.tolist(),
@@ -193,7 +216,17 @@ def build_parser() -> argparse.ArgumentParser:
     for sub in (fk, ik, trajectory, torques, experiment):
         sub.add_argument('--json', action='store_true', help='machine-readable output')
 
-    commands.add_parser('demo', help='the experiment through the three nodes over DDS')
+    urdf = commands.add_parser('urdf', help="an arm's URDF (robot_description) on stdout")
+    urdf.add_argument('arm', choices=('six-link', 'three-link'))
+    urdf.add_argument('--lengths', type=float, nargs='+', metavar='M',
+                      help='six-link: l1 l2 l3 l4 le; three-link: l1 l2 l3 (m)')
+    urdf.add_argument('--masses', type=float, nargs=3, metavar='KG',
+                      help='three-link: point masses m1 m2 m3, kg')
+    figures = commands.add_parser('figures', help="the paper's figures as PNG files")
+    figures.add_argument('--out', default='figures', help='folder to write (made if missing)')
+
+    commands.add_parser('demo', help='the experiment through the four nodes over DDS, and the '
+                        'figures')
     ros = commands.add_parser('ros', help='talk to the running nodes (no ros2cli needed)')
     ros_commands = ros.add_subparsers(dest='ros_command', required=True, parser_class=_Parser)
     solve = ros_commands.add_parser('solve', help='call solve_ik and print the eight solutions')
@@ -240,7 +273,8 @@ def _demo(args):
 
 
 COMMANDS = {'fk': _fk, 'ik': _ik, 'trajectory': _trajectory, 'torques': _torques,
-            'experiment': _experiment, 'demo': _demo, 'ros': _ros}
+            'experiment': _experiment, 'urdf': _urdf, 'figures': _figures, 'demo': _demo,
+            'ros': _ros}
 
 
 def main(argv=None) -> int:

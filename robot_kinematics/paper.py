@@ -14,7 +14,7 @@ from robot_kinematics.core.dh import forward_kinematics
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.ik6 import IKSolutions, solve_ik
 from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
-from robot_kinematics.core.trajectory import move_duration, straight_line
+from robot_kinematics.core.trajectory import LineTrajectory, move_duration, straight_line
 
 TABLE1_Q_DEG = (10.0, 45.0, -60.0, -30.0, 45.0, 30.0)
 """The configuration the paper's Table 1 starts from, deg."""
@@ -47,6 +47,13 @@ def table1(arm: SixLinkArm = SixLinkArm()) -> tuple[np.ndarray, IKSolutions]:
     return pose, solve_ik(arm, pose)
 
 
+def line_move(arm: ThreeLinkArm = ThreeLinkArm(), speed: float = PEAK_SPEEDS[0],
+              profile: str = 'quintic', elbow: str = 'up') -> LineTrajectory:
+    """Sample the paper's straight line at ``speed`` (m/s), :data:`SAMPLES_PER_MOVE` intervals."""
+    return straight_line(arm, LINE_START, LINE_END, speed, sample_period(speed, profile),
+                         profile, elbow)
+
+
 def joint_torque_peaks(arm: ThreeLinkArm = ThreeLinkArm(), speeds=PEAK_SPEEDS, joint: int = 1,
                        profile: str = 'quintic', elbow: str = 'up') -> list[dict]:
     """
@@ -74,8 +81,7 @@ def joint_torque_peaks(arm: ThreeLinkArm = ThreeLinkArm(), speeds=PEAK_SPEEDS, j
     """
     summary = []
     for speed in speeds:
-        period = sample_period(speed, profile)
-        move = straight_line(arm, LINE_START, LINE_END, speed, period, profile, elbow)
+        move = line_move(arm, speed, profile, elbow)
         terms = joint_torque_terms(arm, move.q, move.qd, move.qdd)
         columns = {name: getattr(terms, name) for name in TERM_NAMES}
         summary.append({'peak_speed': speed, 'duration': float(move.time[-1]),

@@ -108,3 +108,33 @@ def test_bad_input_exits_non_zero_with_one_line(args, status, message):
     assert message in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1
     assert 'Traceback' not in done.stderr
+
+
+def test_urdf_prints_the_generators_description_of_the_given_arm():
+    from robot_kinematics.core.urdf import six_link_urdf, three_link_from_urdf, three_link_urdf
+    done = run('urdf', 'three-link', '--lengths', '0.1', '0.5', '0.3', '--masses', '1', '2', '3')
+    assert done.returncode == 0, done.stderr
+    arm = ThreeLinkArm(lengths=(0.1, 0.5, 0.3), masses=(1.0, 2.0, 3.0))
+    assert done.stdout == three_link_urdf(arm)
+    assert three_link_from_urdf(done.stdout) == arm
+    done = run('urdf', 'six-link', '--lengths', '0.4', '0.3', '0.3', '0.1', '0.05')
+    assert done.stdout == six_link_urdf(SixLinkArm(l1=0.4, l2=0.3, l3=0.3, l4=0.1, le=0.05))
+
+
+@pytest.mark.parametrize('args, words', [
+    (('six-link', '--lengths', '1', '2'), 'takes 5 numbers'),
+    (('three-link', '--lengths', '0', '0', '1'), 'l2 and l3 must be > 0'),
+    (('six-link', '--masses', '1', '2', '3'), '--masses is for the three-link arm'),
+])
+def test_urdf_refuses_bad_flags_in_one_line(args, words):
+    done = run('urdf', *args)
+    assert done.returncode == 2 and words in done.stderr
+    assert len(done.stderr.splitlines()) == 1
+
+
+def test_figures_writes_every_png_and_names_each(tmp_path):
+    done = run('figures', '--out', str(tmp_path / 'pictures'))
+    assert done.returncode == 0, done.stderr
+    named = done.stdout.split()
+    assert len(named) == 14 and all(path.endswith('.png') for path in named)
+    assert sorted(named) == sorted(str(p) for p in (tmp_path / 'pictures').glob('*.png'))

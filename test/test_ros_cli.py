@@ -16,15 +16,15 @@ from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.ros import processes
 
 
-def run(*args, env, timeout=60):
+def run(*args, env, timeout=60, cwd=None):
     return subprocess.run([sys.executable, '-m', 'robot_kinematics', *args], env=env,
                           capture_output=True, text=True, timeout=timeout,
-                          start_new_session=True)
+                          start_new_session=True, cwd=cwd)
 
 
 @pytest.fixture(scope='module')
 def all_in_one(ros_domain):
-    """``robot-kinematics ros up``: the three nodes in one process, launch-free."""
+    """``robot-kinematics ros up``: the four nodes in one process, launch-free."""
     env = processes.isolated_environment(ros_domain)
     process = subprocess.Popen([sys.executable, '-m', 'robot_kinematics', 'ros', 'up',
                                 '--ros-args', '--params-file', processes.params_file()],
@@ -88,7 +88,7 @@ def test_ros_echo_torques_prints_rows(client_node, all_in_one):
         client_node.destroy_subscription(subscription)
     assert echo.returncode == 0, stderr
     rows = [json.loads(line) for line in stdout.splitlines()]
-    assert len(rows) == 3 and rows[0]['joint_names'] == ['joint_1', 'joint_2', 'joint_3']
+    assert len(rows) == 3 and rows[0]['joint_names'] == list(ThreeLinkArm().joint_names)
     # Each row against a finite-difference Lagrangian at its trajectory point's state.
     points = {seconds_from_time(t.header.stamp) + seconds_from_time(p.time_from_start): p
               for t in trajectories for p in t.points}
@@ -109,9 +109,13 @@ def test_ros_solve_without_a_service_times_out_cleanly(ros_domain):
     assert 'not available' in done.stderr and len(done.stderr.splitlines()) == 1
 
 
-def test_the_demo_runs_the_experiment_over_dds(ros_domain):
-    done = run('demo', env=processes.isolated_environment(ros_domain), timeout=120)
+def test_the_demo_runs_the_experiment_over_dds_and_writes_the_figures(ros_domain, tmp_path):
+    done = run('demo', env=processes.isolated_environment(ros_domain), timeout=180,
+               cwd=tmp_path)
     assert done.returncode == 0, done.stdout + done.stderr
+    named = done.stdout.splitlines()[-1].split(': ')[-1]
+    assert named == str(tmp_path / 'figures')
+    assert len(list((tmp_path / 'figures').glob('*.png'))) == 14
     lines = done.stdout.splitlines()
     assert sum(' OK ' in line for line in lines) == 4
     ratios = {line.split()[0]: float(line.split()[-1]) for line in lines

@@ -63,6 +63,27 @@ def tool_position(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
     return np.stack([rho * c1, rho * s1, arm.lengths[0] + height], axis=-1)
 
 
+def joint_positions(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:
+    """
+    Positions of the base, shoulder, elbow and tool points, m, base frame.
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 4, 3)
+        ``(0, 0, 0)``, ``(0, 0, l1)``, the elbow ``l2`` along link 2, the tool.
+
+    """
+    q = rows(q, 'q', 3)
+    l1, l2, _ = arm.lengths
+    c1, s1, rho, height, _, _ = _trig(arm, q)
+    c2, s2 = np.cos(q[:, 1]), np.sin(q[:, 1])
+    points = np.zeros((len(q), 4, 3))
+    points[:, 1:, 2] = l1
+    points[:, 2] += np.stack([l2 * c2 * c1, l2 * c2 * s1, l2 * s2], axis=-1)
+    points[:, 3] += np.stack([rho * c1, rho * s1, height], axis=-1)
+    return points
+
+
 def joint_angles(arm: ThreeLinkArm, position: npt.ArrayLike, elbow: str = 'up') -> np.ndarray:
     """
     Closed-form inverse kinematics, facing the tool point.

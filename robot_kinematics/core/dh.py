@@ -98,6 +98,33 @@ def forward_kinematics(chain: DHChain, q: npt.ArrayLike) -> np.ndarray:
     return pose.reshape(lead + (4, 4))
 
 
+def frame_poses(chain: DHChain, q: npt.ArrayLike) -> np.ndarray:
+    """
+    Poses of the base frame and of frames 1..n, ``A_1 ... A_k`` for k = 0..n.
+
+    Parameters
+    ----------
+    chain : DHChain
+        The DH table.
+    q : array_like, shape (N, n_joints)
+        Joint angles in radians.
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, n_joints + 1, 4, 4)
+        Transforms to the base frame; the first is the identity, the last ``T_base_tool``.
+        Frame k's z axis is joint k + 1's axis.
+
+    """
+    q_rad, _ = batch(finite_array(q, 'q', (chain.n_joints,)), 1)
+    poses = np.zeros((q_rad.shape[0], chain.n_joints + 1, 4, 4))
+    poses[:, 0] = np.eye(4)
+    for k in range(1, chain.n_joints + 1):
+        head = DHChain(chain.d[:k], chain.a[:k], chain.alpha[:k], chain.joint_names[:k])
+        poses[:, k] = forward_kinematics(head, q_rad[:, :k])
+    return poses
+
+
 def compose(chain: DHChain, q_columns, xp=ARRAY):
     """
     Multiply the link transforms, column by column.

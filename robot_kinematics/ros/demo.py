@@ -7,8 +7,9 @@ Starts ``ik_service_node``, ``trajectory_node`` and ``dynamics_node`` as
 separate processes (each in its own process group) on a private ROS domain
 with localhost discovery, calls ``solve_ik`` with Table 1's pose, lets the
 trajectory node publish at 0.5 and then 1.0 m/s, collects the dynamics node's
-torque profiles, prints the solutions and the joint-2 torque summary, and stops
-every process it started.
+torque profiles, prints the solutions and the joint-2 torque summary, stops
+every process it started and writes the paper's figures (``figures/`` in the
+working directory unless told otherwise), naming the folder at the end.
 """
 
 import os
@@ -16,7 +17,7 @@ import pathlib
 import tempfile
 
 import rclpy
-from robot_kinematics import paper, report
+from robot_kinematics import figures, paper, report
 from robot_kinematics.core.rotations import quaternions_from_matrices
 from robot_kinematics.core.trajectory import move_duration
 from robot_kinematics.paper import table1_pose
@@ -30,8 +31,9 @@ TIMEOUT = 30.0
 """Longest wait for any one step, s (discovery on loopback takes a few seconds)."""
 
 
-def run(domain_id: int | None = None) -> int:
-    """Run the experiment; return the exit status."""
+def run(domain_id: int | None = None, figures_folder='figures') -> int:
+    """Run the experiment, then write the figures into ``figures_folder``; return the status."""
+    figures_folder = pathlib.Path(figures_folder)
     domain_id = domain_id if domain_id is not None else processes.private_domain_id()
     env = processes.isolated_environment(domain_id)
     os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')})
@@ -52,6 +54,8 @@ def run(domain_id: int | None = None) -> int:
         print(f'(through DDS on ROS domain {domain_id}: solve_ik, joint_trajectory and '
               f'joint_torque_profile, {sum(s["points"] for s in summary)} points; logs in '
               f'{logs})')
+        written = figures.write_all(figures_folder)
+        print(f"\nThe paper's figures, {len(written)} PNG files: {figures_folder.resolve()}")
         return 0
     except ros_client.Timeout as error:
         print(f'robot-kinematics demo: error: {error} (node logs in {logs})')

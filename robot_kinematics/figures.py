@@ -1,0 +1,168 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+The paper's figures, drawn from the core's numbers (matplotlib, headless).
+
+Figs 6-8 and 10-12: joint rates and accelerations at 0.5 and 1.0 m/s; Figs 9
+and 13: joint 2's torque terms, and the same for joints 1 and 3 (the paper
+leaves them out); the four Table 1 solutions as stick figures; the tool path
+with the arm at a few instants. SI units on every axis; one colour per
+torque term in every figure. No pyplot: each figure is its own object, so
+nothing here touches a display or global state.
+"""
+
+import pathlib
+
+from matplotlib.figure import Figure
+import numpy as np
+
+from robot_kinematics import paper
+from robot_kinematics.core.arm3 import joint_positions
+from robot_kinematics.core.dh import frame_poses
+from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
+from robot_kinematics.core.ik6 import N_SOLUTIONS, PAPER_CONFIGURATIONS
+from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
+
+TERM_COLOURS = {'effective_inertia': 'tab:blue', 'coupling_inertia': 'tab:cyan',
+                'actuator_inertia': 'tab:purple', 'centripetal': 'tab:orange',
+                'coriolis': 'tab:red', 'gravity': 'tab:green', 'total': 'black'}
+"""The colour of each torque term, the same in every figure."""
+
+JOINT_COLOURS = ('tab:blue', 'tab:orange', 'tab:green')
+
+RATE_FIGURES = {0.5: (6, 7, 8), 1.0: (10, 11, 12)}
+"""The paper's figure numbers of joints 1, 2, 3's rates at each peak speed (m/s)."""
+
+TORQUE_FIGURES = {0.5: 9, 1.0: 13}
+"""The paper's figure numbers of joint 2's torque terms at each peak speed (m/s)."""
+
+INSTANTS = 5
+"""Arm poses drawn along the tool path."""
+
+PROFILE = 'quintic'
+ELBOW = 'up'
+
+
+def _title(what: str, speed: float) -> str:
+    return f'{what}\n{PROFILE} profile, peak tool speed {speed:.1f} m/s'
+
+
+def rate_figure(move, joint: int, speed: float) -> Figure:
+    """Plot joint ``joint`` (0-based)'s angular velocity and acceleration against time."""
+    figure = Figure(figsize=(7.0, 5.5), layout='constrained')
+    velocity, acceleration = figure.subplots(2, 1)
+    colour = JOINT_COLOURS[joint]
+    velocity.plot(move.time, move.qd[:, joint], color=colour, label=f'joint {joint + 1}')
+    acceleration.plot(move.time, move.qdd[:, joint], color=colour, label=f'joint {joint + 1}')
+    velocity.set_ylabel('angular velocity (rad/s)')
+    acceleration.set_ylabel('angular acceleration (rad/s²)')
+    for axes in (velocity, acceleration):
+        axes.set_xlabel('time (s)')
+        axes.grid(True, alpha=0.3)
+        axes.legend(loc='best')
+    velocity.set_title(_title(f'Joint {joint + 1} angular velocity and acceleration', speed))
+    return figure
+
+
+def torque_figure(move, terms, joint: int, speed: float) -> Figure:
+    """Plot each torque term of joint ``joint`` (0-based) and their total against time."""
+    figure = Figure(figsize=(8.0, 5.0), layout='constrained')
+    axes = figure.subplots()
+    for name in TERM_NAMES + ('total',):
+        values = terms.total if name == 'total' else getattr(terms, name)
+        axes.plot(move.time, values[:, joint], color=TERM_COLOURS[name],
+                  linewidth=2.0 if name == 'total' else 1.4, label=name.replace('_', ' '))
+    axes.set_xlabel('time (s)')
+    axes.set_ylabel('torque (N m)')
+    axes.grid(True, alpha=0.3)
+    axes.legend(loc='center left', bbox_to_anchor=(1.01, 0.5), fontsize='small')
+    axes.set_title(_title(f'Joint {joint + 1} torque terms', speed))
+    return figure
+
+
+def _equal_axes(axes, points: np.ndarray) -> None:
+    """Give the 3-D axes one scale on x, y and z, around ``points`` (m)."""
+    low, high = points.reshape(-1, 3).min(axis=0), points.reshape(-1, 3).max(axis=0)
+    middle, half = (low + high) / 2, max((high - low).max() / 2, 1e-3) * 1.1
+    axes.set_xlim(middle[0] - half, middle[0] + half)
+    axes.set_ylim(middle[1] - half, middle[1] + half)
+    axes.set_zlim(max(middle[2] - half, min(low[2], 0.0)), middle[2] + half)
+    axes.set_box_aspect((1.0, 1.0, 1.0))
+    axes.set_xlabel('x (m)')
+    axes.set_ylabel('y (m)')
+    axes.set_zlabel('z (m)')
+
+
+def table1_figure(arm: SixLinkArm = SixLinkArm()) -> Figure:
+    """Draw the paper's four Table 1 solutions as stick figures reaching the same pose."""
+    pose, solutions = paper.table1(arm)
+    q = solutions.q[:len(PAPER_CONFIGURATIONS)]
+    poses = frame_poses(arm.chain, q)
+    origins, axes_z = poses[..., :3, 3], poses[..., :3, 2]
+    arrow = 0.25 * max(arm.l2, arm.l3)
+    figure = Figure(figsize=(10.0, 9.0), layout='constrained')
+    figure.suptitle(f'Table 1: the four solutions of one pose (tool at '
+                    f'{np.round(pose[:3, 3], 3).tolist()} m), of {N_SOLUTIONS} in all\n'
+                    f'(a back solution turns joint 1 by 180 deg and reaches over the base axis: '
+                    f'the same joint points, the joint axes reversed)')
+    for k, name in enumerate(PAPER_CONFIGURATIONS):
+        axes = figure.add_subplot(2, 2, k + 1, projection='3d')
+        axes.plot(*origins[k].T, '-o', color='tab:blue', label='joints, wrist and tool')
+        axes.quiver(*origins[k, :-1].T, *axes_z[k, :-1].T, length=arrow, color='tab:green',
+                    label='joint axes (z of DH frames 0-5)')
+        axes.scatter(*pose[:3, 3], color='tab:red', s=40, label='goal tool point')
+        _equal_axes(axes, origins)
+        degrees = ', '.join(f'{v:.0f}' for v in np.degrees(q[k]))
+        axes.set_title(f'{k + 1}: {name.replace("_", " ")}\nq = ({degrees}) deg',
+                       fontsize='medium')
+        axes.legend(loc='upper left', fontsize='x-small')
+    return figure
+
+
+def path_figure(move, arm: ThreeLinkArm, speed: float) -> Figure:
+    """Draw the tool path of ``move`` and the arm at :data:`INSTANTS` instants along it."""
+    figure = Figure(figsize=(7.0, 6.5), layout='constrained')
+    axes = figure.add_subplot(projection='3d')
+    picks = np.linspace(0, len(move.time) - 1, INSTANTS).round().astype(int)
+    arms = joint_positions(arm, move.q[picks])
+    axes.plot(*move.position.T, color='tab:orange', linewidth=2.0, label='tool path')
+    for k, points in zip(picks, arms):
+        axes.plot(*points.T, '-o', color='tab:blue', alpha=0.35 + 0.65 * k / picks[-1],
+                  markersize=3)
+    axes.plot([], [], '-o', color='tab:blue', label=f'arm at t = '
+              f'{", ".join(f"{move.time[k]:.2f}" for k in picks)} s')
+    _equal_axes(axes, np.concatenate([arms.reshape(-1, 3), move.position]))
+    axes.legend(loc='upper left', fontsize='small')
+    axes.set_title(_title('The straight-line move of the 3-link arm', speed))
+    return figure
+
+
+def build_all(arm: ThreeLinkArm = ThreeLinkArm(), six_link: SixLinkArm = SixLinkArm()) -> dict:
+    """Draw every figure; return ``{file name: Figure}``."""
+    figures = {}
+    for speed in paper.PEAK_SPEEDS:
+        move = paper.line_move(arm, speed, PROFILE, ELBOW)
+        terms = joint_torque_terms(arm, move.q, move.qd, move.qdd)
+        tag = f'{speed:.1f}mps'
+        for joint, number in enumerate(RATE_FIGURES[speed]):
+            figures[f'fig{number:02d}_joint{joint + 1}_rates_{tag}.png'] = rate_figure(
+                move, joint, speed)
+        for joint in range(3):
+            name = (f'fig{TORQUE_FIGURES[speed]:02d}_joint2_torques_{tag}.png' if joint == 1
+                    else f'joint{joint + 1}_torques_{tag}.png')
+            figures[name] = torque_figure(move, terms, joint, speed)
+        if speed == paper.PEAK_SPEEDS[0]:
+            figures['tool_path.png'] = path_figure(move, arm, speed)
+    figures['table1_solutions.png'] = table1_figure(six_link)
+    return figures
+
+
+def write_all(folder) -> list[pathlib.Path]:
+    """Write every figure as a PNG into ``folder`` (made if missing); return the paths."""
+    folder = pathlib.Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name, figure in build_all().items():
+        figure.savefig(folder / name, dpi=110)
+        written.append(folder / name)
+    return written

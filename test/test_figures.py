@@ -1,0 +1,126 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+The paper's figures: every file a PNG, every curve the core's numbers.
+
+The plotted data are read back from the figures' lines and compared with the
+core (and, for the stick figures, with forward kinematics and the line's
+geometry), not with pictures.
+"""
+
+import numpy as np
+import pytest
+from robot_kinematics import figures, paper
+from robot_kinematics.core.dh import forward_kinematics
+from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
+from robot_kinematics.core.ik6 import PAPER_CONFIGURATIONS
+from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
+from robot_kinematics.core.trajectory import straight_line
+
+PNG_SIGNATURE = b'\x89PNG\r\n\x1a\n'
+
+
+@pytest.fixture(scope='module')
+def drawn():
+    return figures.build_all()
+
+
+def moves():
+    arm = ThreeLinkArm()
+    for speed in paper.PEAK_SPEEDS:
+        move = straight_line(arm, paper.LINE_START, paper.LINE_END, speed,
+                             paper.sample_period(speed))
+        yield speed, move, joint_torque_terms(arm, move.q, move.qd, move.qdd)
+
+
+def test_every_figure_is_written_as_a_non_empty_png(tmp_path):
+    written = figures.write_all(tmp_path / 'out')
+    assert len(written) == 14
+    for path in written:
+        data = path.read_bytes()
+        assert data.startswith(PNG_SIGNATURE) and len(data) > 10_000, path.name
+
+
+def test_the_papers_figure_numbers_are_all_there(drawn):
+    numbers = sorted(int(name[3:5]) for name in drawn if name.startswith('fig'))
+    assert numbers == list(range(6, 14))
+
+
+def test_every_axis_is_labelled_with_a_unit_and_every_plot_has_a_legend(drawn):
+    for name, figure in drawn.items():
+        for axes in figure.axes:
+            labels = [axes.get_xlabel(), axes.get_ylabel()]
+            if hasattr(axes, 'get_zlabel'):
+                labels.append(axes.get_zlabel())
+            assert all('(' in label and label.endswith(')') for label in labels), name
+            assert axes.get_legend() is not None, name
+
+
+def test_rate_curves_are_the_core_joint_rates(drawn):
+    for speed, move, _ in moves():
+        for joint, number in enumerate(figures.RATE_FIGURES[speed]):
+            figure = drawn[f'fig{number:02d}_joint{joint + 1}_rates_{speed:.1f}mps.png']
+            velocity, acceleration = figure.axes
+            assert f'{speed:.1f} m/s' in velocity.get_title()
+            np.testing.assert_array_equal(velocity.lines[0].get_xdata(), move.time)
+            np.testing.assert_allclose(velocity.lines[0].get_ydata(), move.qd[:, joint],
+                                       rtol=0, atol=1e-12)
+            np.testing.assert_allclose(acceleration.lines[0].get_ydata(), move.qdd[:, joint],
+                                       rtol=0, atol=1e-12)
+
+
+def test_torque_curves_are_the_core_breakdown_in_one_colour_per_term(drawn):
+    for speed, _, terms in moves():
+        for joint in range(3):
+            name = (f'fig{figures.TORQUE_FIGURES[speed]:02d}_joint2_torques_{speed:.1f}mps.png'
+                    if joint == 1 else f'joint{joint + 1}_torques_{speed:.1f}mps.png')
+            (axes,) = drawn[name].axes
+            lines = {line.get_label(): line for line in axes.lines}
+            for term in TERM_NAMES + ('total',):
+                line = lines[term.replace('_', ' ')]
+                values = terms.total if term == 'total' else getattr(terms, term)
+                np.testing.assert_allclose(line.get_ydata(), values[:, joint], rtol=0,
+                                           atol=1e-12, err_msg=f'{name} {term}')
+                assert line.get_color() == figures.TERM_COLOURS[term]
+
+
+def test_joint2_gravity_dominates_at_half_speed_and_inertia_grows_fourfold(drawn):
+    peaks = {}
+    for speed in paper.PEAK_SPEEDS:
+        name = f'fig{figures.TORQUE_FIGURES[speed]:02d}_joint2_torques_{speed:.1f}mps.png'
+        (axes,) = drawn[name].axes
+        peaks[speed] = {line.get_label(): np.abs(line.get_ydata()).max() for line in axes.lines}
+    slow, fast = peaks[0.5], peaks[1.0]
+    assert slow['gravity'] > 5 * max(v for k, v in slow.items() if k not in ('gravity', 'total'))
+    assert fast['effective inertia'] / slow['effective inertia'] == pytest.approx(4.0, rel=1e-9)
+    assert fast['gravity'] == pytest.approx(slow['gravity'], rel=1e-12)
+
+
+def test_each_stick_figure_reaches_the_table1_pose(drawn):
+    arm = SixLinkArm()
+    goal = forward_kinematics(arm.chain, np.radians(paper.TABLE1_Q_DEG))[:3, 3]
+    panels = drawn['table1_solutions.png'].axes
+    assert len(panels) == len(PAPER_CONFIGURATIONS)
+    for axes, name in zip(panels, PAPER_CONFIGURATIONS):
+        assert name.replace('_', ' ') in axes.get_title()
+        x, y, z = axes.lines[0].get_data_3d()
+        assert len(x) == 7  # the base, joints 2-6 (the wrist twice), the tool point
+        np.testing.assert_allclose([x[0], y[0], z[0]], [0.0, 0.0, 0.0], atol=1e-15)
+        np.testing.assert_allclose([x[1], y[1], z[1]], [0.0, 0.0, arm.l1], atol=1e-15)
+        np.testing.assert_allclose([x[-1], y[-1], z[-1]], goal, rtol=0, atol=1e-12)
+        upper_arm = np.linalg.norm(np.subtract([x[2], y[2], z[2]], [x[1], y[1], z[1]]))
+        assert upper_arm == pytest.approx(arm.l2, abs=1e-12)
+
+
+def test_the_arm_tips_lie_on_the_straight_tool_path(drawn):
+    (axes,) = drawn['tool_path.png'].axes
+    path = np.array(axes.lines[0].get_data_3d()).T
+    start, end = np.array(paper.LINE_START), np.array(paper.LINE_END)
+    np.testing.assert_allclose(path[[0, -1]], [start, end], atol=1e-12)
+    direction = (end - start) / np.linalg.norm(end - start)
+    arms = [np.array(line.get_data_3d()).T for line in axes.lines[1:] if len(line.get_xdata())]
+    assert len(arms) == figures.INSTANTS
+    for points in arms:
+        offset = points[-1] - start
+        assert np.linalg.norm(offset - (offset @ direction) * direction) < 1e-12
+        np.testing.assert_allclose(points[0], [0.0, 0.0, 0.0], atol=1e-15)
