@@ -15,13 +15,15 @@ ik_service_node:
     upper_limits: [3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793]  # rad
     wrap_angles: true              # (-pi, pi]; false keeps the raw branch values
 
-# The 3-link arm's geometry, point masses and joint names: published as robot_description,
-# which trajectory_node and dynamics_node both follow (its one source).
+# The 3-link arm's model (geometry, point masses, rotor inertias, gravity, joint names):
+# published as robot_description, which trajectory_node and dynamics_node both follow.
 description_node:
   ros__parameters:
     joint_names: [three_link_joint_1, three_link_joint_2, three_link_joint_3]
     lengths: [0.0, 0.4, 0.336]     # l1 (shoulder height), l2, l3, m; paper Table 2
     masses: [20.0, 6.6, 7.5]       # kg, point masses at the link ends; paper Table 2
+    actuator_inertias: [5.654609, 2.004699, 0.8237586]  # kg m^2, reflected to the joints
+    gravity: 9.81                  # m/s^2 along -z
 
 trajectory_node:
   ros__parameters:
@@ -35,8 +37,6 @@ trajectory_node:
 
 dynamics_node:
   ros__parameters:
-    actuator_inertias: [5.654609, 2.004699, 0.8237586]  # kg m^2 (URDF holds no rotor inertia)
-    gravity: 9.81                                    # m/s^2 along -z
     playback_rate: 1.0             # joint_torques pace: 1 real time; 2 twice as fast; 0 at once
     loop_playback: false           # true: replay the last trajectory, stamped anew (RViz)
     max_points: 100000             # largest accepted trajectory

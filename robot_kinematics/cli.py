@@ -160,14 +160,16 @@ def _urdf(args):
         raise ValueError(f'--lengths of the {args.arm} arm takes {count} numbers, got '
                          f'{len(args.lengths)}')
     if args.arm == 'six-link':
-        if args.masses is not None:
-            raise ValueError('--masses is for the three-link arm (the paper gives the six-link '
-                             'arm none)')
+        if (args.masses, args.actuator_inertias, args.gravity) != (None, None, None):
+            raise ValueError('--masses, --actuator-inertias and --gravity are for the '
+                             'three-link arm (the paper gives the six-link arm no dynamics)')
         lengths = dict(zip(('l1', 'l2', 'l3', 'l4', 'le'), args.lengths or ()))
         return six_link_urdf(SixLinkArm(**lengths)).rstrip('\n')
     arm = ThreeLinkArm()
-    return three_link_urdf(ThreeLinkArm(lengths=args.lengths or arm.lengths,
-                                        masses=args.masses or arm.masses)).rstrip('\n')
+    return three_link_urdf(ThreeLinkArm(
+        lengths=args.lengths or arm.lengths, masses=args.masses or arm.masses,
+        actuator_inertias=args.actuator_inertias or arm.actuator_inertias,
+        gravity=arm.gravity if args.gravity is None else args.gravity)).rstrip('\n')
 
 
 def _figures(args):
@@ -222,6 +224,10 @@ def build_parser() -> argparse.ArgumentParser:
                       help='six-link: l1 l2 l3 l4 le; three-link: l1 l2 l3 (m)')
     urdf.add_argument('--masses', type=float, nargs=3, metavar='KG',
                       help='three-link: point masses m1 m2 m3, kg')
+    urdf.add_argument('--actuator-inertias', type=float, nargs=3, metavar='KG_M2',
+                      help='three-link: Ia1 Ia2 Ia3 reflected to the joints, kg m^2')
+    urdf.add_argument('--gravity', type=float, metavar='M_S2',
+                      help='three-link: gravity along -z, m/s^2')
     figures = commands.add_parser('figures', help="the paper's figures as PNG files")
     figures.add_argument('--out', default='figures', help='folder to write (made if missing)')
 

@@ -112,9 +112,11 @@ def test_bad_input_exits_non_zero_with_one_line(args, status, message):
 
 def test_urdf_prints_the_generators_description_of_the_given_arm():
     from robot_kinematics.core.urdf import six_link_urdf, three_link_from_urdf, three_link_urdf
-    done = run('urdf', 'three-link', '--lengths', '0.1', '0.5', '0.3', '--masses', '1', '2', '3')
+    done = run('urdf', 'three-link', '--lengths', '0.1', '0.5', '0.3', '--masses', '1', '2', '3',
+               '--actuator-inertias', '0.5', '0.25', '0', '--gravity', '1.62')
     assert done.returncode == 0, done.stderr
-    arm = ThreeLinkArm(lengths=(0.1, 0.5, 0.3), masses=(1.0, 2.0, 3.0))
+    arm = ThreeLinkArm(lengths=(0.1, 0.5, 0.3), masses=(1.0, 2.0, 3.0),
+                       actuator_inertias=(0.5, 0.25, 0.0), gravity=1.62)
     assert done.stdout == three_link_urdf(arm)
     assert three_link_from_urdf(done.stdout) == arm
     done = run('urdf', 'six-link', '--lengths', '0.4', '0.3', '0.3', '0.1', '0.05')
@@ -124,7 +126,8 @@ def test_urdf_prints_the_generators_description_of_the_given_arm():
 @pytest.mark.parametrize('args, words', [
     (('six-link', '--lengths', '1', '2'), 'takes 5 numbers'),
     (('three-link', '--lengths', '0', '0', '1'), 'l2 and l3 must be > 0'),
-    (('six-link', '--masses', '1', '2', '3'), '--masses is for the three-link arm'),
+    (('six-link', '--masses', '1', '2', '3'), 'are for the three-link arm'),
+    (('three-link', '--gravity', 'nan'), 'gravity must be a finite number'),
 ])
 def test_urdf_refuses_bad_flags_in_one_line(args, words):
     done = run('urdf', *args)

@@ -42,7 +42,7 @@ def start(ros_domain, name, *ros_arguments):
     ('trajectory_node', 'period:=1e-9', 'period'),
     ('dynamics_node', 'playback_rate:=-1.0', 'playback_rate'),
     ('dynamics_node', 'playback_rate:=1', "'playback_rate'"),
-    ('dynamics_node', 'actuator_inertias:=[-1.0,1.0,1.0]', 'actuator_inertias must be'),
+    ('description_node', 'actuator_inertias:=[-1.0,1.0,1.0]', 'actuator_inertias must be'),
     ('description_node', 'masses:=[-1.0,1.0,1.0]', 'masses must be'),
     ('description_node', 'lengths:=[0.0,0.0,1.0]', 'l2 and l3 must be > 0'),
 ])

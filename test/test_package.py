@@ -36,16 +36,16 @@ def test_params_file_holds_the_model_defaults():
     assert tuple(described['lengths']) == arm3.lengths
     assert tuple(described['masses']) == arm3.masses
     assert tuple(described['joint_names']) == arm3.joint_names
-    dynamics = params['dynamics_node']['ros__parameters']
-    assert tuple(dynamics['actuator_inertias']) == arm3.actuator_inertias
-    assert dynamics['gravity'] == arm3.gravity
+    assert tuple(described['actuator_inertias']) == arm3.actuator_inertias
+    assert described['gravity'] == arm3.gravity
 
 
 def test_the_3_link_geometry_is_a_parameter_of_one_node_only():
     from robot_kinematics.ros.nodes import description_node, dynamics_node, trajectory_node
+    model = {'lengths', 'masses', 'actuator_inertias', 'gravity', 'joint_names'}
     for module in (dynamics_node, trajectory_node):
-        assert not {'lengths', 'masses', 'joint_names'} & set(module.PARAMETERS)
-    assert {'lengths', 'masses', 'joint_names'} <= set(description_node.PARAMETERS)
+        assert not model & set(module.PARAMETERS)
+    assert model <= set(description_node.PARAMETERS)
 
 
 ROS_FREE = ('robot_kinematics.core', 'robot_kinematics.paper', 'robot_kinematics.report',

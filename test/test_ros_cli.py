@@ -65,6 +65,8 @@ def test_ros_echo_torques_prints_rows(client_node, all_in_one):
                             durability=LATCHED.durability)
     subscription = client_node.create_subscription(JointTrajectory, 'joint_trajectory',
                                                    trajectories.append, every_move)
+    # Matched once the latched move is in: no later move can be missed.
+    ros_client.wait_until(client_node, lambda: trajectories, 30.0, 'the latched trajectory')
     echo = subprocess.Popen([sys.executable, '-m', 'robot_kinematics', 'ros', 'echo-torques',
                              '--count', '3', '--json', '--timeout', '30'], env=all_in_one,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,

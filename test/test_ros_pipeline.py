@@ -489,8 +489,6 @@ def test_start_and_end_swap_atomically(client_node, trajectories):
 
 
 @pytest.mark.parametrize('change, words', [
-    ({'actuator_inertias': [5.0, -2.0, 0.8]}, 'actuator_inertias must be'),
-    ({'actuator_inertias': [5.0, 2.0]}, 'actuator_inertias must hold 3'),
     ({'playback_rate': -1.0}, 'playback_rate'),
     ({'playback_rate': float('inf')}, 'playback_rate'),
     ({'playback_rate': 1e-9}, 'playback_rate'),

@@ -108,15 +108,25 @@ def test_three_link_urdf_reads_back_as_the_same_arm(rng):
     for _ in range(200):
         arm = ThreeLinkArm(lengths=tuple(rng.uniform([0.0, 0.05, 0.05], 1.0)),
                            masses=tuple(rng.uniform(0.0, 30.0, 3)),
+                           actuator_inertias=tuple(rng.uniform(0.0, 6.0, 3)),
+                           gravity=float(rng.uniform(0.0, 25.0)),
                            joint_names=('a_1', 'a_2', 'a_3'))
-        assert three_link_from_urdf(three_link_urdf(arm), arm) == arm
+        assert three_link_from_urdf(three_link_urdf(arm)) == arm
 
 
-def test_reading_keeps_what_urdf_does_not_hold():
-    base = ThreeLinkArm(actuator_inertias=(1.0, 2.0, 3.0), gravity=1.62)
-    read = three_link_from_urdf(three_link_urdf(ThreeLinkArm(lengths=(0.1, 0.3, 0.2))), base)
-    assert read.lengths == (0.1, 0.3, 0.2)
-    assert (read.actuator_inertias, read.gravity) == ((1.0, 2.0, 3.0), 1.62)
+def test_a_plain_urdf_reads_as_no_rotor_inertia_under_standard_gravity():
+    text = three_link_urdf()
+    plain = text[:text.index('  <transmission')] + '</robot>\n'
+    read = three_link_from_urdf(plain)
+    assert (read.actuator_inertias, read.gravity) == ((0.0, 0.0, 0.0), 9.80665)
+    assert (read.lengths, read.masses) == (ThreeLinkArm().lengths, ThreeLinkArm().masses)
+
+
+def test_a_gear_ratio_reflects_the_rotor_inertia_by_its_square():
+    text = three_link_urdf().replace(
+        '<drake:rotor_inertia value="2.004699" />',
+        '<drake:rotor_inertia value="0.5" /><drake:gear_ratio value="3.0" />')
+    assert three_link_from_urdf(text).actuator_inertias[1] == 4.5
 
 
 PAPER_URDF = three_link_urdf()

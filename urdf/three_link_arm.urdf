@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<robot name="three_link_arm">
+<robot xmlns:drake="http://drake.mit.edu" xmlns:robot_kinematics="urn:robot_kinematics" name="three_link_arm">
   <material name="link_grey">
     <color rgba="0.6 0.6 0.65 1" />
   </material>
@@ -92,4 +92,35 @@
     <child link="tool0" />
     <origin xyz="0.336 0.0 0.0" rpy="0.0 0.0 0.0" />
   </joint>
+  <transmission name="three_link_joint_1_transmission">
+    <type>transmission_interface/SimpleTransmission</type>
+    <joint name="three_link_joint_1">
+      <hardwareInterface>EffortJointInterface</hardwareInterface>
+    </joint>
+    <actuator name="three_link_joint_1_actuator">
+      <mechanicalReduction>1</mechanicalReduction>
+      <drake:rotor_inertia value="5.654609" />
+    </actuator>
+  </transmission>
+  <transmission name="three_link_joint_2_transmission">
+    <type>transmission_interface/SimpleTransmission</type>
+    <joint name="three_link_joint_2">
+      <hardwareInterface>EffortJointInterface</hardwareInterface>
+    </joint>
+    <actuator name="three_link_joint_2_actuator">
+      <mechanicalReduction>1</mechanicalReduction>
+      <drake:rotor_inertia value="2.004699" />
+    </actuator>
+  </transmission>
+  <transmission name="three_link_joint_3_transmission">
+    <type>transmission_interface/SimpleTransmission</type>
+    <joint name="three_link_joint_3">
+      <hardwareInterface>EffortJointInterface</hardwareInterface>
+    </joint>
+    <actuator name="three_link_joint_3_actuator">
+      <mechanicalReduction>1</mechanicalReduction>
+      <drake:rotor_inertia value="0.8237586" />
+    </actuator>
+  </transmission>
+  <robot_kinematics:gravity value="9.81" />
 </robot>

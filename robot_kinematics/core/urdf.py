@@ -16,16 +16,33 @@ own z; ``tool0`` is the fixed part of link 6, so the URDF's ``base_link`` to
 3-link arm (SPEC 2): joint 1 turns about z, joints 2 and 3 about -y (so that
 a positive angle lifts the x axis, the arm's reach), at heights and lengths
 ``l1, l2, l3``; each point mass is the inertial of its link, at the link's
-far end, with zero rotational inertia. URDF has no actuator (rotor)
-inertia and no gravity: they are parameters of the dynamics.
+far end, with zero rotational inertia. Plain URDF holds neither rotor
+inertia nor gravity, so the 3-link description adds both, in elements the
+other URDF readers skip: each joint's actuator inertia (reflected to the
+joint) as ``<drake:rotor_inertia>`` of its transmission's actuator, the
+convention of Drake's URDF parser, with a gear ratio of 1; and gravity as
+``<robot_kinematics:gravity value="9.81"/>`` (m/s^2, along -z). A URDF without
+them reads as an arm with no rotor inertia under standard gravity.
 """
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 import math
 import xml.etree.ElementTree as ElementTree
 
 from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
 from robot_kinematics.core.validation import preview
+
+DRAKE = 'http://drake.mit.edu'
+"""XML namespace of Drake's URDF extensions (``drake:rotor_inertia``)."""
+
+PROJECT = 'urn:robot_kinematics'
+"""XML namespace of this project's extension (``robot_kinematics:gravity``)."""
+
+STANDARD_GRAVITY = 9.80665
+"""Gravity of a description that gives none, m/s^2."""
+
+ElementTree.register_namespace('drake', DRAKE)
+ElementTree.register_namespace('robot_kinematics', PROJECT)
 
 MAX_DESCRIPTION_LENGTH = 1_000_000
 """Longest URDF text read, characters."""
@@ -92,7 +109,7 @@ def three_link_urdf(arm: ThreeLinkArm = ThreeLinkArm()) -> str:
                      axis=axes[i]) for i, name in enumerate(arm.joint_names)]
     joints.append(_Joint('tool0_joint', 'fixed', 'link_3', 'tool0', ends[2]))
     links.append(_Link('tool0'))
-    return _write('three_link_arm', links, joints)
+    return _write('three_link_arm', links, joints, arm)
 
 
 def _number(value: float) -> str:
@@ -103,7 +120,7 @@ def _numbers(values) -> str:
     return ' '.join(_number(v) for v in values)
 
 
-def _write(robot_name: str, links: list, joints: list) -> str:
+def _write(robot_name: str, links: list, joints: list, dynamics: ThreeLinkArm = None) -> str:
     robot = ElementTree.Element('robot', name=robot_name)
     material = ElementTree.SubElement(robot, 'material', name='link_grey')
     ElementTree.SubElement(material, 'color', rgba='0.6 0.6 0.65 1')
@@ -128,8 +145,47 @@ def _write(robot_name: str, links: list, joints: list) -> str:
         if joint.limits is not None:
             ElementTree.SubElement(element, 'limit', lower=_number(joint.limits[0]),
                                    upper=_number(joint.limits[1]), effort='0', velocity='0')
+    if dynamics is not None:
+        _write_dynamics(robot, dynamics)
     ElementTree.indent(robot)
     return '<?xml version="1.0"?>\n' + ElementTree.tostring(robot, encoding='unicode') + '\n'
+
+
+def _write_dynamics(robot, arm: ThreeLinkArm) -> None:
+    """Add the rotor inertias (as transmissions) and gravity that URDF has no element for."""
+    for name, inertia in zip(arm.joint_names, arm.actuator_inertias):
+        transmission = ElementTree.SubElement(robot, 'transmission', name=f'{name}_transmission')
+        ElementTree.SubElement(transmission, 'type').text = (
+            'transmission_interface/SimpleTransmission')
+        joint = ElementTree.SubElement(transmission, 'joint', name=name)
+        ElementTree.SubElement(joint, 'hardwareInterface').text = 'EffortJointInterface'
+        actuator = ElementTree.SubElement(transmission, 'actuator', name=f'{name}_actuator')
+        ElementTree.SubElement(actuator, 'mechanicalReduction').text = '1'
+        ElementTree.SubElement(actuator, f'{{{DRAKE}}}rotor_inertia', value=_number(inertia))
+    ElementTree.SubElement(robot, f'{{{PROJECT}}}gravity', value=_number(arm.gravity))
+
+
+def _read_dynamics(robot, joint_names) -> dict:
+    """Read the rotor inertias and gravity of :func:`_write_dynamics`; defaults if absent."""
+    inertias = dict.fromkeys(joint_names, 0.0)
+    for transmission in robot.findall('transmission'):
+        joint, inertia = transmission.find('joint'), transmission.find(
+            f'actuator/{{{DRAKE}}}rotor_inertia')
+        if joint is not None and inertia is not None and joint.get('name') in inertias:
+            ratio = transmission.find(f'actuator/{{{DRAKE}}}gear_ratio')
+            inertias[joint.get('name')] = (_value(inertia, 'rotor_inertia')
+                                           * (1.0 if ratio is None else
+                                              _value(ratio, 'gear_ratio')) ** 2)
+    gravity = robot.find(f'{{{PROJECT}}}gravity')
+    return {'actuator_inertias': tuple(inertias[name] for name in joint_names),
+            'gravity': STANDARD_GRAVITY if gravity is None else _value(gravity, 'gravity')}
+
+
+def _value(element, what: str) -> float:
+    try:
+        return float(element.get('value', ''))
+    except ValueError:
+        raise ValueError(f'{what} must be a number, got {preview(element.get("value"))}') from None
 
 
 def _visuals(element, link: _Link) -> None:
@@ -164,14 +220,12 @@ def _visuals(element, link: _Link) -> None:
         ElementTree.SubElement(visual, 'material', name='link_grey')
 
 
-def three_link_from_urdf(text: str, arm: ThreeLinkArm = ThreeLinkArm(),
-                         max_length: int = MAX_DESCRIPTION_LENGTH) -> ThreeLinkArm:
+def three_link_from_urdf(text: str, max_length: int = MAX_DESCRIPTION_LENGTH) -> ThreeLinkArm:
     """
-    Read the 3-link arm's lengths, masses and joint names from a URDF.
+    Read the 3-link arm (lengths, masses, joint names, rotor inertias, gravity) from a URDF.
 
     The URDF must have the structure of :func:`three_link_urdf` (link and
-    joint names, visuals and limits are free); ``arm`` gives what URDF does
-    not hold (actuator inertias, gravity).
+    joint names, visuals and limits are free).
 
     Raises
     ------
@@ -198,13 +252,14 @@ def three_link_from_urdf(text: str, arm: ThreeLinkArm = ThreeLinkArm(),
                          f'one chain; this URDF has {preview(kinds)}')
     lengths = (_vector(chain[1], 'origin', 'xyz')[2], _vector(chain[2], 'origin', 'xyz')[0],
                _vector(chain[3], 'origin', 'xyz')[0])
-    links = {link.get('name'): link for link in robot.iter('link')}
+    links = {link.get('name'): link for link in robot.findall('link')}
     children = [links[joint.find('child').get('link')] for joint in chain[:3]]
     masses = tuple(_mass(link) for link in children)
-    read = replace(arm, lengths=lengths, masses=masses,
-                   joint_names=tuple(joint.get('name') for joint in chain[:3]))
+    joint_names = tuple(joint.get('name') for joint in chain[:3])
+    read = ThreeLinkArm(lengths=lengths, masses=masses, joint_names=joint_names,
+                        **_read_dynamics(robot, joint_names))
     expected = ElementTree.fromstring(three_link_urdf(read))
-    expected_links = {link.get('name'): link for link in expected.iter('link')}
+    expected_links = {link.get('name'): link for link in expected.findall('link')}
     for joint, wanted in zip(chain, _serial_chain(expected)):
         for tag, attribute in (('origin', 'xyz'), ('origin', 'rpy'), ('axis', 'xyz')):
             if joint.get('type') != 'fixed' or tag == 'origin':
@@ -224,7 +279,7 @@ def three_link_from_urdf(text: str, arm: ThreeLinkArm = ThreeLinkArm(),
 
 def _serial_chain(robot) -> list:
     """Return the joints from the root link to the last, checking that they form one chain."""
-    joints = list(robot.iter('joint'))
+    joints = list(robot.findall('joint'))
     by_parent = {}
     for joint in joints:
         parent, child = joint.find('parent'), joint.find('child')
@@ -232,10 +287,11 @@ def _serial_chain(robot) -> list:
             raise ValueError(f'joint {preview(joint.get("name"))} needs a name, parent and child')
         by_parent.setdefault(parent.get('link'), []).append(joint)
     children = {joint.find('child').get('link') for joint in joints}
-    declared = {link.get('name') for link in robot.iter('link')}
+    declared = {link.get('name') for link in robot.findall('link')}
     if not children <= declared:
         raise ValueError(f'joints name undeclared links: {preview(sorted(children - declared))}')
-    roots = [link.get('name') for link in robot.iter('link') if link.get('name') not in children]
+    roots = [link.get('name') for link in robot.findall('link')
+             if link.get('name') not in children]
     if len(roots) != 1:
         raise ValueError(f'the robot description must have one root link, got {preview(roots)}')
     chain, link = [], roots[0]

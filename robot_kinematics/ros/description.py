@@ -4,7 +4,8 @@
 Following the 3-link arm's ``robot_description``, its one source of geometry.
 
 ``trajectory_node`` and ``dynamics_node`` both read the arm's lengths, point
-masses and joint names from the ``robot_description`` topic (``std_msgs/String``,
+masses, rotor inertias, gravity and joint names from the ``robot_description``
+topic (``std_msgs/String``,
 reliable and transient local, as ``robot_state_publisher`` and
 ``description_node`` publish it). Until a description arrives they use the
 paper's arm; a description that is not the paper's structure is refused with a
@@ -32,8 +33,10 @@ def follow(node, use) -> None:
             return
         if arm != state['arm']:
             state['arm'] = arm
-            node.get_logger().info(f'robot_description: lengths {arm.lengths} m, masses '
-                                   f'{arm.masses} kg, joints {list(arm.joint_names)}')
+            node.get_logger().info(
+                f'robot_description: lengths {arm.lengths} m, masses {arm.masses} kg, '
+                f'actuator inertias {arm.actuator_inertias} kg m^2, gravity {arm.gravity} '
+                f'm/s^2, joints {list(arm.joint_names)}')
             use(arm)
 
     node.create_subscription(String, TOPIC, on_description, LATCHED)

@@ -6,8 +6,9 @@
 Publishes the URDF of :func:`~robot_kinematics.core.urdf.three_link_urdf`
 (``std_msgs/String``, reliable, transient local, as ``robot_state_publisher``
 does) from its parameters, and once more after each accepted change. It is
-the one place where the arm's geometry is set: ``trajectory_node`` and
-``dynamics_node`` follow it. Units: m, kg.
+the one place where the arm's model (geometry, point masses, rotor inertias,
+gravity) is set: ``trajectory_node`` and ``dynamics_node`` follow it. Units:
+m, kg, kg m^2, m/s^2.
 """
 
 from rclpy.node import Node
@@ -23,6 +24,9 @@ PARAMETERS = {
     'joint_names': Spec(list(PAPER.joint_names), 'names of joints 1..3'),
     'lengths': Spec(list(PAPER.lengths), 'l1 (shoulder height), l2, l3, m'),
     'masses': Spec(list(PAPER.masses), 'point masses m1, m2, m3 at the link ends, kg'),
+    'actuator_inertias': Spec(list(PAPER.actuator_inertias), 'Ia1, Ia2, Ia3 reflected to the '
+                                                             'joints, kg m^2'),
+    'gravity': Spec(PAPER.gravity, 'gravity along -z, m/s^2', 0.0, 100.0),
     'max_name_length': Spec(256, 'longest accepted joint name, characters', 1, 65_536),
 }
 
@@ -32,6 +36,8 @@ def build_description(values: dict) -> str:
     return three_link_urdf(ThreeLinkArm(
         lengths=parameters.floats(values['lengths'], 'lengths', 3),
         masses=parameters.floats(values['masses'], 'masses', 3),
+        actuator_inertias=parameters.floats(values['actuator_inertias'], 'actuator_inertias', 3),
+        gravity=values['gravity'],
         joint_names=parameters.names(values['joint_names'], 'joint_names', 3,
                                      values['max_name_length'])))
 

@@ -20,7 +20,6 @@ recomputes the last trajectory. Units: rad, rad/s, rad/s^2, N m.
 """
 
 from collections import deque
-from dataclasses import replace
 
 import numpy as np
 from rclpy.clock import Clock, ClockType
@@ -39,9 +38,6 @@ PAPER = ThreeLinkArm()
 SLOWEST_RATE = 1e-3
 """Slowest paced playback, a thousandth of real time."""
 PARAMETERS = {
-    'actuator_inertias': Spec(list(PAPER.actuator_inertias), 'Ia1, Ia2, Ia3, kg m^2 (not in '
-                                                             'URDF)'),
-    'gravity': Spec(PAPER.gravity, 'gravity along -z, m/s^2', 0.0, 100.0),
     'playback_rate': Spec(1.0, 'pace of the joint_torques stream: 1 real time, 2 twice as '
                                f'fast, 0 every point at once; else at least {SLOWEST_RATE}',
                           0.0, 1000.0),
@@ -66,15 +62,8 @@ LARGE = 10_000
 operating system once it is gone (:func:`~robot_kinematics.ros.runner.release_memory`)."""
 
 
-def build_model(values: dict, described: ThreeLinkArm) -> dict:
-    """
-    Build the arm and playback limits of a full parameter set; ValueError if they do not fit.
-
-    ``described`` gives the geometry, masses and joint names; the parameters
-    add what URDF does not hold (actuator inertias, gravity).
-    """
-    arm = replace(described, actuator_inertias=parameters.floats(
-        values['actuator_inertias'], 'actuator_inertias', 3), gravity=values['gravity'])
+def build_model(values: dict, arm: ThreeLinkArm) -> dict:
+    """Pair the described arm with the playback limits of a full parameter set; ValueError."""
     if 0.0 < values['playback_rate'] < SLOWEST_RATE:
         raise ValueError(f'playback_rate must be 0 (every point at once) or at least '
                          f'{SLOWEST_RATE}, got {values["playback_rate"]:g}')

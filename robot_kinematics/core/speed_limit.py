@@ -1,0 +1,118 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+r"""
+The fastest straight line the 3-link arm's actuators allow, in closed form.
+
+Units: m/s, s, N m. Both speed profiles keep their shape in normalised time
+``s = t / T``, so scaling the peak tool speed by ``k`` scales the joint rates
+by ``k`` and the accelerations by ``k^2``; every torque along the path is
+
+.. math::
+
+    \tau_i(s) = G_i(s) + k^2 R_i(s)
+
+with ``G`` the gravity torque and ``R`` the inertial, actuator, centripetal
+and Coriolis torque at the reference speed. With limits ``|tau_i| <= L_i`` and
+``|G_i| <= L_i`` everywhere, the allowed ``k^2`` form the interval
+``[0, min_{i,s} b_i(s)]``, where ``b = (L - G) / R`` for ``R > 0`` and
+``(L + G) / -R`` for ``R < 0``. The bound is exact on the samples of the path
+(``samples`` intervals of equal normalised time); between samples the torque
+can exceed the sampled peak by what the sampling misses.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from robot_kinematics.core.dynamics import joint_torque_terms
+from robot_kinematics.core.models import ThreeLinkArm
+from robot_kinematics.core.trajectory import move_duration, straight_line
+from robot_kinematics.core.validation import finite_array
+
+REFERENCE_SPEED = 1.0
+"""Peak tool speed at which ``G`` and ``R`` are sampled, m/s (any value gives the same answer)."""
+
+SAMPLES = 2001
+"""Default number of equal steps of normalised time at which the limits are checked: odd, so
+that no sample falls on a corner of the trapezoid profile (s = 1/4, 3/4), where rounding
+would pick the acceleration of one side at one speed and of the other at another."""
+
+
+@dataclass(frozen=True)
+class SpeedLimit:
+    """
+    The fastest allowed move and where it binds.
+
+    Attributes
+    ----------
+    peak_speed : float
+        Highest peak tool speed within every torque limit, m/s.
+    joint : int
+        Zero-based index of the joint whose limit binds.
+    time : float
+        Time of the binding sample in the move at ``peak_speed``, s.
+    torque : float
+        The binding joint's torque there, N m (``+-`` its limit).
+
+    """
+
+    peak_speed: float
+    joint: int
+    time: float
+    torque: float
+
+
+def max_peak_speed(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
+                   torque_limits: npt.ArrayLike, profile: str = 'quintic', elbow: str = 'up',
+                   samples: int = SAMPLES) -> SpeedLimit:
+    """
+    Find the highest peak tool speed of the straight line within ``|tau_i| <= torque_limits[i]``.
+
+    Parameters
+    ----------
+    arm : ThreeLinkArm
+        The arm's model.
+    start, end : array_like, shape (3,)
+        Tool positions, m, base frame.
+    torque_limits : array_like, shape (3,)
+        Largest torque magnitude of each joint, N m, > 0.
+    profile, elbow : str
+        As for :func:`~robot_kinematics.core.trajectory.straight_line`.
+    samples : int
+        Steps of normalised time checked (the move has ``samples + 1`` samples).
+
+    Raises
+    ------
+    ValueError
+        When gravity alone exceeds a limit somewhere on the path (naming the
+        joint, the point and the torque), or for a bad argument.
+
+    """
+    limits = finite_array(torque_limits, 'torque_limits', (3,))
+    if not (limits > 0.0).all():
+        raise ValueError(f'torque_limits must be three torques > 0 N m, got {limits.tolist()}')
+    if not (isinstance(samples, (int, np.integer)) and 2 <= samples < 10_000_000):
+        raise ValueError(f'samples must be an integer in [2, 10000000), got {samples}')
+    duration = move_duration(start, end, REFERENCE_SPEED, profile)
+    move = straight_line(arm, start, end, REFERENCE_SPEED, duration / samples, profile, elbow,
+                         max_samples=samples + 1)
+    terms = joint_torque_terms(arm, move.q, move.qd, move.qdd)
+    gravity = terms.gravity
+    rest = terms.total - gravity
+    over = np.abs(gravity) > limits
+    if over.any():
+        k, i = np.argwhere(over)[0]
+        raise ValueError(f'gravity alone needs {gravity[k, i]:.6g} N m at joint {i + 1} at '
+                         f'{np.round(move.position[k], 6).tolist()} m, beyond its limit of '
+                         f'{limits[i]:g} N m: no speed is fast or slow enough')
+    with np.errstate(divide='ignore', invalid='ignore'):
+        bound = np.where(rest > 0.0, (limits - gravity) / rest,
+                         np.where(rest < 0.0, (limits + gravity) / -rest, np.inf))
+    k, i = np.unravel_index(np.argmin(bound), bound.shape)
+    if not np.isfinite(bound[k, i]):
+        raise ValueError('the move needs no torque beyond gravity; no speed limit binds')
+    scale = float(np.sqrt(bound[k, i]))
+    return SpeedLimit(peak_speed=REFERENCE_SPEED * scale, joint=int(i),
+                      time=float(move.time[k] / scale),
+                      torque=float(gravity[k, i] + bound[k, i] * rest[k, i]))
