@@ -34,6 +34,8 @@ trajectory_node:
     profile: quintic               # quintic | trapezoid
     period: 0.01                   # sample period, s
     elbow: up                      # up (theta3 <= 0) | down
+    torque_limits: [0.0, 0.0, 0.0] # largest |torque| of joints 1..3, N m; all 0: none
+    fastest: false                 # true: the highest peak speed within torque_limits
 
 dynamics_node:
   ros__parameters:

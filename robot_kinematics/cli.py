@@ -1,7 +1,9 @@
 # Copyright 2026 The robot_kinematics authors
 # SPDX-License-Identifier: Apache-2.0
 """
-The ``robot-kinematics`` command line: fk, ik, trajectory, torques, experiment, urdf, figures.
+The ``robot-kinematics`` command line: fk, ik, trajectory, torques, max-speed, and more.
+
+Also experiment, urdf, figures, demo and ros.
 
 Angles are radians unless a flag says ``-deg``; tables label their units and
 ``--json`` prints SI values under self-describing keys (README, "JSON output").
@@ -22,6 +24,7 @@ from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.ik6 import IKStatus, rank_by_seed, solve_ik
 from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
 from robot_kinematics.core.rotations import pose_matrices, quaternions_from_matrices
+from robot_kinematics.core.speed_limit import max_peak_speed, SAMPLES
 from robot_kinematics.core.trajectory import PROFILES, straight_line
 from robot_kinematics.core.urdf import six_link_urdf, three_link_urdf
 
@@ -154,6 +157,13 @@ def _torques(args):
     return f'joint {args.joint} torque terms\n' + report.table(header, rows, '{:.4f}')
 
 
+def _max_speed(args):
+    limit = max_peak_speed(ThreeLinkArm(), args.start, args.end, args.torque_limits,
+                           args.profile, args.elbow, args.samples)
+    record = report.speed_limit_record(limit, args.torque_limits, args.profile, args.elbow)
+    return record if args.json else report.speed_limit_text(record)
+
+
 def _urdf(args):
     count = 5 if args.arm == 'six-link' else 3
     if args.lengths is not None and len(args.lengths) != count:
@@ -212,10 +222,21 @@ def build_parser() -> argparse.ArgumentParser:
     _add_line_flags(torques)
     torques.add_argument('--joint', type=int, choices=(1, 2, 3), default=2,
                          help='joint shown in the table (1-based)')
+    max_speed = commands.add_parser('max-speed', help='the fastest straight line within '
+                                    'joint torque limits (3-link arm)')
+    max_speed.add_argument('--torque-limits', type=float, nargs=3, metavar='NM', required=True,
+                           help='largest |torque| of joints 1, 2, 3, N m')
+    for flag, default in (('--start', paper.LINE_START), ('--end', paper.LINE_END)):
+        max_speed.add_argument(flag, type=float, nargs=3, metavar='M', default=default,
+                               help=f"{flag[2:]} point, m (default: the paper's)")
+    max_speed.add_argument('--profile', choices=PROFILES, default='quintic')
+    max_speed.add_argument('--elbow', choices=ELBOWS, default='up')
+    max_speed.add_argument('--samples', type=int, default=SAMPLES,
+                           help='steps of normalised time checked (odd: none on a profile corner)')
     experiment = commands.add_parser('experiment', help="the paper's Table 1 and joint-2 torques")
     experiment.add_argument('--profile', choices=PROFILES, default='quintic')
     experiment.add_argument('--elbow', choices=ELBOWS, default='up')
-    for sub in (fk, ik, trajectory, torques, experiment):
+    for sub in (fk, ik, trajectory, torques, max_speed, experiment):
         sub.add_argument('--json', action='store_true', help='machine-readable output')
 
     urdf = commands.add_parser('urdf', help="an arm's URDF (robot_description) on stdout")
@@ -279,8 +300,8 @@ def _demo(args):
 
 
 COMMANDS = {'fk': _fk, 'ik': _ik, 'trajectory': _trajectory, 'torques': _torques,
-            'experiment': _experiment, 'urdf': _urdf, 'figures': _figures, 'demo': _demo,
-            'ros': _ros}
+            'max-speed': _max_speed, 'experiment': _experiment, 'urdf': _urdf,
+            'figures': _figures, 'demo': _demo, 'ros': _ros}
 
 
 def main(argv=None) -> int:

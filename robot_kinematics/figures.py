@@ -6,7 +6,8 @@ The paper's figures, drawn from the core's numbers (matplotlib, headless).
 Figs 6-8 and 10-12: joint rates and accelerations at 0.5 and 1.0 m/s; Figs 9
 and 13: joint 2's torque terms, and the same for joints 1 and 3 (the paper
 leaves them out); the four Table 1 solutions as stick figures; the tool path
-with the arm at a few instants. SI units on every axis; one colour per
+with the arm at a few instants; the torques of the fastest move within example
+torque limits. SI units on every axis; one colour per
 torque term in every figure. No pyplot: each figure is its own object, so
 nothing here touches a display or global state.
 """
@@ -22,6 +23,7 @@ from robot_kinematics.core.dh import frame_poses
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.ik6 import N_SOLUTIONS, PAPER_CONFIGURATIONS
 from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
+from robot_kinematics.core.speed_limit import max_peak_speed
 
 TERM_COLOURS = {'effective_inertia': 'tab:blue', 'coupling_inertia': 'tab:cyan',
                 'actuator_inertia': 'tab:purple', 'centripetal': 'tab:orange',
@@ -39,12 +41,15 @@ TORQUE_FIGURES = {0.5: 9, 1.0: 13}
 INSTANTS = 5
 """Arm poses drawn along the tool path."""
 
+EXAMPLE_TORQUE_LIMITS = (100.0, 80.0, 40.0)
+"""Joint torque limits of the fastest-move figure, N m (an example; the paper gives none)."""
+
 PROFILE = 'quintic'
 ELBOW = 'up'
 
 
-def _title(what: str, speed: float) -> str:
-    return f'{what}\n{PROFILE} profile, peak tool speed {speed:.1f} m/s'
+def _title(what: str, speed: float, digits: int = 1) -> str:
+    return f'{what}\n{PROFILE} profile, peak tool speed {speed:.{digits}f} m/s'
 
 
 def rate_figure(move, joint: int, speed: float) -> Figure:
@@ -137,6 +142,30 @@ def path_figure(move, arm: ThreeLinkArm, speed: float) -> Figure:
     return figure
 
 
+def speed_limit_figure(arm: ThreeLinkArm, limits=EXAMPLE_TORQUE_LIMITS) -> Figure:
+    """Plot every joint's torque along the fastest move within ``limits`` against its limit."""
+    limit = max_peak_speed(arm, paper.LINE_START, paper.LINE_END, limits, PROFILE, ELBOW)
+    move = paper.line_move(arm, limit.peak_speed, PROFILE, ELBOW)
+    total = joint_torque_terms(arm, move.q, move.qd, move.qdd).total
+    figure = Figure(figsize=(8.0, 5.0), layout='constrained')
+    axes = figure.subplots()
+    for joint in range(3):
+        colour = JOINT_COLOURS[joint]
+        axes.plot(move.time, total[:, joint], color=colour, label=f'joint {joint + 1} torque')
+        axes.axhline(limits[joint], color=colour, linestyle='--', linewidth=1.0,
+                     label=f'joint {joint + 1} limit ±{limits[joint]:g} N m')
+        axes.axhline(-limits[joint], color=colour, linestyle='--', linewidth=1.0)
+    axes.plot(limit.time, limit.torque, 'o', color='black',
+              label=f'binds: joint {limit.joint + 1}, t = {limit.time:.3f} s')
+    axes.set_xlabel('time (s)')
+    axes.set_ylabel('torque (N m)')
+    axes.grid(True, alpha=0.3)
+    axes.legend(loc='center left', bbox_to_anchor=(1.01, 0.5), fontsize='small')
+    axes.set_title(_title('The fastest straight line within the joint torque limits',
+                          limit.peak_speed, 3))
+    return figure
+
+
 def build_all(arm: ThreeLinkArm = ThreeLinkArm(), six_link: SixLinkArm = SixLinkArm()) -> dict:
     """Draw every figure; return ``{file name: Figure}``."""
     figures = {}
@@ -154,6 +183,7 @@ def build_all(arm: ThreeLinkArm = ThreeLinkArm(), six_link: SixLinkArm = SixLink
         if speed == paper.PEAK_SPEEDS[0]:
             figures['tool_path.png'] = path_figure(move, arm, speed)
     figures['table1_solutions.png'] = table1_figure(six_link)
+    figures['fastest_move_torques.png'] = speed_limit_figure(arm)
     return figures
 
 

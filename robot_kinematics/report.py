@@ -76,6 +76,23 @@ def table1_text(records: list[dict]) -> str:
             + solutions_table(records))
 
 
+def speed_limit_record(limit, torque_limits, profile: str, elbow: str) -> dict:
+    """Turn a :class:`~robot_kinematics.core.speed_limit.SpeedLimit` into the README's keys."""
+    return {'peak_speed_m_s': limit.peak_speed, 'binding_joint': limit.joint + 1,
+            'time_s': limit.time, 'torque_nm': limit.torque,
+            'torque_limits_nm': [float(v) for v in torque_limits], 'profile': profile,
+            'elbow': elbow}
+
+
+def speed_limit_text(record: dict) -> str:
+    """Format :func:`speed_limit_record` as two sentences."""
+    limits = ', '.join(f'{v:g}' for v in record['torque_limits_nm'])
+    return (f"fastest peak tool speed: {record['peak_speed_m_s']:.6f} m/s "
+            f"({record['profile']} profile, elbow {record['elbow']}, limits {limits} N m)\n"
+            f"it binds at joint {record['binding_joint']}, t = {record['time_s']:.4f} s, "
+            f"tau = {record['torque_nm']:.4f} N m")
+
+
 def torque_peaks_text(summary: list[dict], profile: str, elbow: str) -> str:
     """Format the joint-2 torque summary with its heading."""
     return (f'Joint 2 torque terms on the straight line {paper.LINE_START} -> {paper.LINE_END} m '

@@ -139,5 +139,21 @@ def test_figures_writes_every_png_and_names_each(tmp_path):
     done = run('figures', '--out', str(tmp_path / 'pictures'))
     assert done.returncode == 0, done.stderr
     named = done.stdout.split()
-    assert len(named) == 14 and all(path.endswith('.png') for path in named)
+    assert len(named) == 15 and all(path.endswith('.png') for path in named)
     assert sorted(named) == sorted(str(p) for p in (tmp_path / 'pictures').glob('*.png'))
+
+
+def test_max_speed_json_equals_bisection_on_the_full_breakdown():
+    from test_speed_limit import bisected_speed, SAMPLES
+    limits = np.array([100.0, 80.0, 40.0])
+    result = run_json('max-speed', '--torque-limits', *map(str, limits), '--samples',
+                      str(SAMPLES))
+    assert result['peak_speed_m_s'] == pytest.approx(bisected_speed(ThreeLinkArm(), limits),
+                                                     rel=1e-9)
+    assert result['binding_joint'] == 2 and result['torque_nm'] == pytest.approx(80.0)
+
+
+def test_max_speed_with_limits_gravity_breaks_exits_2_in_one_line():
+    done = run('max-speed', '--torque-limits', '100', '40', '40')
+    assert done.returncode == 2 and 'gravity alone needs' in done.stderr
+    assert len(done.stderr.splitlines()) == 1

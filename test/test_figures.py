@@ -35,7 +35,7 @@ def moves():
 
 def test_every_figure_is_written_as_a_non_empty_png(tmp_path):
     written = figures.write_all(tmp_path / 'out')
-    assert len(written) == 14
+    assert len(written) == 15
     for path in written:
         data = path.read_bytes()
         assert data.startswith(PNG_SIGNATURE) and len(data) > 10_000, path.name
@@ -110,6 +110,16 @@ def test_each_stick_figure_reaches_the_table1_pose(drawn):
         np.testing.assert_allclose([x[-1], y[-1], z[-1]], goal, rtol=0, atol=1e-12)
         upper_arm = np.linalg.norm(np.subtract([x[2], y[2], z[2]], [x[1], y[1], z[1]]))
         assert upper_arm == pytest.approx(arm.l2, abs=1e-12)
+
+
+def test_the_fastest_move_figure_touches_the_binding_limit_and_stays_within_the_others(drawn):
+    (axes,) = drawn['fastest_move_torques.png'].axes
+    limits = figures.EXAMPLE_TORQUE_LIMITS
+    curves = [line for line in axes.lines if line.get_label().endswith(' torque')]
+    peaks = [np.abs(line.get_ydata()).max() for line in curves]
+    assert all(peak <= limit * (1 + 1e-3) for peak, limit in zip(peaks, limits))
+    assert max(peak / limit for peak, limit in zip(peaks, limits)) == pytest.approx(1.0,
+                                                                                    rel=1e-3)
 
 
 def test_the_arm_tips_lie_on_the_straight_tool_path(drawn):

@@ -17,12 +17,14 @@ from robot_kinematics import paper
 from robot_kinematics.core.arm3 import tool_position
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.models import ThreeLinkArm
+from robot_kinematics.core.speed_limit import max_peak_speed
+from robot_kinematics.core.trajectory import move_duration
 from robot_kinematics.core.urdf import three_link_urdf
 from robot_kinematics.ros import client as ros_client
-from robot_kinematics.ros.conversions import nanoseconds, profile_terms
+from robot_kinematics.ros.conversions import nanoseconds, profile_terms, seconds_from_time
 from robot_kinematics.ros.qos import LATCHED, STREAM
 from sensor_msgs.msg import JointState
-from std_msgs.msg import String
+from std_msgs.msg import Float64, String
 from test_ros_pipeline import EVERY_MOVE, point, prime, publish, trajectory
 from trajectory_msgs.msg import JointTrajectory
 
@@ -156,4 +158,34 @@ def test_joint_states_carry_each_points_state_and_total_torque(client_node, node
             assert list(state.velocity) == points[k].velocities.tolist()
             np.testing.assert_allclose(state.effort, total[k], rtol=0, atol=1e-12)
     finally:
+        client_node.destroy_subscription(subscription)
+
+
+def test_the_fastest_move_runs_at_the_torque_limited_speed_and_says_so(client_node, trajectories):
+    limits = [100.0, 80.0, 40.0]
+    speeds = []
+    subscription = client_node.create_subscription(Float64, 'peak_tool_speed',
+                                                   lambda m: speeds.append(m.data), LATCHED)
+    allowed = max_peak_speed(PAPER, paper.LINE_START, paper.LINE_END, limits)
+    duration = move_duration(paper.LINE_START, paper.LINE_END, allowed.peak_speed)
+    try:
+        result = ros_client.set_parameters_atomically(client_node, 'trajectory_node', {
+            'torque_limits': limits, 'fastest': True}, TIMEOUT)
+        assert result.successful, result.reason
+        ros_client.wait_until(client_node, lambda: speeds and speeds[-1] == allowed.peak_speed,
+                              TIMEOUT, 'the torque-limited speed')
+        ros_client.wait_until(client_node, lambda: abs(seconds_from_time(
+            trajectories[-1].points[-1].time_from_start) - duration) < 1e-9, TIMEOUT,
+            'the fastest trajectory')
+        peaks = np.abs(breakdown_of(PAPER, trajectories[-1])['total']).max(axis=0)
+        assert (peaks <= np.array(limits) * (1 + 1e-3)).all()
+        assert peaks[allowed.joint] == pytest.approx(limits[allowed.joint], rel=1e-3)
+        refused = ros_client.set_parameters_atomically(client_node, 'trajectory_node', {
+            'torque_limits': [100.0, 40.0, 40.0]}, TIMEOUT)
+        assert not refused.successful and 'gravity alone needs' in refused.reason
+    finally:
+        ros_client.set_parameters_atomically(client_node, 'trajectory_node', {
+            'torque_limits': [0.0, 0.0, 0.0], 'fastest': False}, TIMEOUT)
+        ros_client.wait_until(client_node, lambda: speeds[-1] == 0.5, TIMEOUT,
+                              'the set speed again')
         client_node.destroy_subscription(subscription)

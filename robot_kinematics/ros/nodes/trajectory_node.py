@@ -3,12 +3,15 @@
 """
 ``trajectory_node``: the 3-link arm's straight-line move as a JointTrajectory.
 
-Publishes ``joint_trajectory`` (positions, velocities, accelerations) and
-``tool_path`` (``nav_msgs/Path``), both latched; regenerates and republishes
+Publishes ``joint_trajectory`` (positions, velocities, accelerations),
+``tool_path`` (``nav_msgs/Path``) and ``peak_tool_speed`` (``std_msgs/Float64``,
+the speed the move uses, m/s), all latched; regenerates and republishes
 once after each accepted parameter change that alters a value, and rejects a
 change that gives no valid move (keeping the last one). The arm's geometry and
 joint names come from ``robot_description`` (:mod:`robot_kinematics.ros.description`);
-a new arm regenerates the move. Units: m, m/s, s, rad.
+a new arm regenerates the move. With ``fastest`` the move runs at the highest
+peak speed within ``torque_limits`` (:mod:`robot_kinematics.core.speed_limit`)
+instead of ``peak_speed``. Units: m, m/s, s, rad, N m.
 """
 
 from nav_msgs.msg import Path
@@ -16,12 +19,13 @@ from rclpy.node import Node
 from robot_kinematics import paper
 from robot_kinematics.core.arm3 import ELBOWS
 from robot_kinematics.core.models import ThreeLinkArm
+from robot_kinematics.core.speed_limit import max_peak_speed
 from robot_kinematics.core.trajectory import MAX_SAMPLES, PROFILES, straight_line
 from robot_kinematics.core.validation import shorten
 from robot_kinematics.ros import conversions, description, parameters, runner
 from robot_kinematics.ros.parameters import Spec
 from robot_kinematics.ros.qos import LATCHED
-from std_msgs.msg import Header
+from std_msgs.msg import Float64, Header
 from trajectory_msgs.msg import JointTrajectory
 
 PARAMETERS = {
@@ -32,6 +36,9 @@ PARAMETERS = {
     'profile': Spec('quintic', f'speed profile: {" | ".join(PROFILES)}'),
     'period': Spec(0.01, 'sample period, s', 1e-6, 60.0),
     'elbow': Spec(ELBOWS[0], f'elbow branch: {" | ".join(ELBOWS)} (up: theta3 <= 0)'),
+    'torque_limits': Spec([0.0, 0.0, 0.0], 'largest |torque| of joints 1..3, N m; all 0: none'),
+    'fastest': Spec(False, 'run at the highest peak speed within torque_limits (peak_speed is '
+                           'then unused)'),
     'max_samples': Spec(MAX_SAMPLES, 'largest accepted number of samples of the move', 2,
                         10_000_000),
     'max_name_length': Spec(256, 'longest accepted frame id or joint name, characters', 1,
@@ -42,11 +49,19 @@ PARAMETERS = {
 def build_move(values: dict, arm: ThreeLinkArm) -> dict:
     """Build the sampled move of a full parameter set and arm; ValueError when there is none."""
     frame = parameters.frame(values['base_frame'], 'base_frame', values['max_name_length'])
-    move = straight_line(arm, parameters.floats(values['start'], 'start', 3),
-                         parameters.floats(values['end'], 'end', 3), values['peak_speed'],
-                         values['period'], values['profile'], values['elbow'],
-                         values['max_samples'])
-    return {'move': move, 'frame': frame, 'joint_names': arm.joint_names}
+    start = parameters.floats(values['start'], 'start', 3)
+    end = parameters.floats(values['end'], 'end', 3)
+    limits = parameters.floats(values['torque_limits'], 'torque_limits', 3)
+    limited = limits != (0.0, 0.0, 0.0)
+    if values['fastest'] and not limited:
+        raise ValueError('fastest needs torque_limits (three torques > 0 N m)')
+    allowed = (max_peak_speed(arm, start, end, limits, values['profile'], values['elbow'])
+               if limited else None)
+    speed = allowed.peak_speed if values['fastest'] else values['peak_speed']
+    move = straight_line(arm, start, end, speed, values['period'], values['profile'],
+                         values['elbow'], values['max_samples'])
+    return {'move': move, 'frame': frame, 'joint_names': arm.joint_names, 'speed': speed,
+            'allowed': allowed}
 
 
 class TrajectoryNode(Node):
@@ -57,6 +72,7 @@ class TrajectoryNode(Node):
         self._trajectory_publisher = self.create_publisher(JointTrajectory, 'joint_trajectory',
                                                            LATCHED)
         self._path_publisher = self.create_publisher(Path, 'tool_path', LATCHED)
+        self._speed_publisher = self.create_publisher(Float64, 'peak_tool_speed', LATCHED)
         self._arm = ThreeLinkArm()
         self._publish(parameters.manage(self, PARAMETERS,
                                         lambda values: build_move(values, self._arm),
@@ -80,8 +96,18 @@ class TrajectoryNode(Node):
         self._trajectory_publisher.publish(
             conversions.trajectory_message(header, built['joint_names'], move))
         self._path_publisher.publish(conversions.path_message(header, move))
+        self._speed_publisher.publish(Float64(data=built['speed']))
+        allowed = built['allowed']
         self.get_logger().info(f'published a {len(move.time)}-point trajectory of '
-                               f'{move.time[-1]:.3f} s')
+                               f'{move.time[-1]:.3f} s at {built["speed"]:.6g} m/s')
+        if allowed is not None:
+            self.get_logger().info(
+                f'the torque limits allow {allowed.peak_speed:.6g} m/s (joint '
+                f'{allowed.joint + 1} binds at t = {allowed.time:.4g} s)')
+            if built['speed'] > allowed.peak_speed:
+                self.get_logger().warning(
+                    f'peak_speed {built["speed"]:g} m/s is faster than the torque limits allow '
+                    f'({allowed.peak_speed:.6g} m/s); set fastest to run at that speed')
 
 
 def main(args=None) -> int:
