@@ -13,6 +13,7 @@ test: venv
 bench: venv
 	@.venv/bin/python bench/run_all.py
 	@.venv/bin/python bench/bench_ros.py
+	@.venv/bin/python bench/bench_live.py
 
 stress: venv
 	@.venv/bin/python bench/stress_nodes.py

@@ -22,7 +22,7 @@ import numpy as np
 import numpy.typing as npt
 
 from robot_kinematics.core.arm3 import horizontal_reach
-from robot_kinematics.core.backend import ARRAY
+from robot_kinematics.core.backend import ARRAY, SCALAR
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.validation import rows
 
@@ -58,9 +58,9 @@ TERM_NAMES = tuple(f.name for f in fields(TorqueTerms))
 """Names of the torque terms, in the order of :class:`TorqueTerms`."""
 
 
-def _coefficients(arm: ThreeLinkArm, q: np.ndarray) -> dict[str, np.ndarray]:
+def _coefficients(arm: ThreeLinkArm, q, xp=ARRAY) -> dict:
     r"""
-    Evaluate the D coefficients of SPEC 2 at joint angles ``q`` of shape (3, N).
+    Evaluate the D coefficients of SPEC 2 at joint angles ``q``: (3, N) arrays, or 3 floats.
 
     .. math::
 
@@ -78,9 +78,9 @@ def _coefficients(arm: ThreeLinkArm, q: np.ndarray) -> dict[str, np.ndarray]:
     """
     _, l2, l3 = arm.lengths
     _, m2, m3 = arm.masses
-    c2, s2 = ARRAY.cos_sin(q[1])
-    c3, s3 = ARRAY.cos_sin(q[2])
-    c23, s23 = ARRAY.cos_sin(q[1] + q[2])
+    c2, s2 = xp.cos_sin(q[1])
+    c3, s3 = xp.cos_sin(q[2])
+    c23, s23 = xp.cos_sin(q[1] + q[2])
     l2c2 = l2 * c2
     rho = horizontal_reach(arm, c2, c23)
     m3_l2_l3_s3 = (m3 * l2 * l3) * s3
@@ -89,7 +89,7 @@ def _coefficients(arm: ThreeLinkArm, q: np.ndarray) -> dict[str, np.ndarray]:
     return {
         'D11': m2 * l2c2 * l2c2 + m3 * rho * rho,
         'D22': (m2 * l2 ** 2 + m3 * (l2 ** 2 + l3 ** 2)) + (2.0 * m3 * l2 * l3) * c3,
-        'D33': np.full_like(c3, m3 * l3 ** 2),
+        'D33': m3 * l3 ** 2 + 0.0 * c3,
         'D23': m3 * l3 ** 2 + (m3 * l2 * l3) * c3,
         'D211': d211, 'D311': d311, 'D233': -m3_l2_l3_s3, 'D322': m3_l2_l3_s3,
         'D112': -2.0 * d211, 'D113': -2.0 * d311, 'D223': -2.0 * m3_l2_l3_s3,
@@ -138,25 +138,35 @@ def joint_torque_terms(arm: ThreeLinkArm, q: npt.ArrayLike, qd: npt.ArrayLike,
 
 def _terms_block(arm, q, qd, qdd, out) -> None:
     """Fill ``out[term, joint, sample]`` for one block of (3, n) states."""
-    D = _coefficients(arm, q)
-    effective, coupling, actuator, centripetal, coriolis, gravity = out
-    effective[0] = D['D11'] * qdd[0]
-    effective[1] = D['D22'] * qdd[1]
-    effective[2] = D['D33'] * qdd[2]
-    coupling[0] = 0.0
-    coupling[1] = D['D23'] * qdd[2]
-    coupling[2] = D['D23'] * qdd[1]
-    np.multiply(np.asarray(arm.actuator_inertias)[:, None], qdd, out=actuator)
-    qd1_sq, qd2_sq, qd3_sq = qd * qd
-    centripetal[0] = 0.0
-    centripetal[1] = D['D211'] * qd1_sq + D['D233'] * qd3_sq
-    centripetal[2] = D['D311'] * qd1_sq + D['D322'] * qd2_sq
-    coriolis[0] = qd[0] * (D['D112'] * qd[1] + D['D113'] * qd[2])
-    coriolis[1] = D['D223'] * qd[1] * qd[2]
-    coriolis[2] = 0.0
-    gravity[0] = 0.0
-    gravity[1] = D['D2']
-    gravity[2] = D['D3']
+    for term, row in zip(out, _term_rows(_coefficients(arm, q), arm.actuator_inertias, qd, qdd)):
+        term[0], term[1], term[2] = row
+
+
+def state_torque_terms(arm: ThreeLinkArm, q, qd, qdd) -> tuple[tuple[float, ...], ...]:
+    """
+    Compute every term of every joint torque of one state, on Python floats.
+
+    The same formulas as :func:`joint_torque_terms` without array overhead,
+    for one state at a time (a live robot's): ``q, qd, qdd`` are three finite
+    floats each (rad, rad/s, rad/s^2). Returns six ``(joint 1, 2, 3)`` tuples in
+    the order of :data:`TERM_NAMES`, N m.
+    """
+    return _term_rows(_coefficients(arm, q, SCALAR), arm.actuator_inertias, qd, qdd)
+
+
+def _term_rows(D: dict, actuator_inertias, qd, qdd) -> tuple:
+    """Return the six terms as (joint 1, joint 2, joint 3) rows from the D coefficients."""
+    qd1, qd2, qd3 = qd
+    qdd1, qdd2, qdd3 = qdd
+    ia1, ia2, ia3 = actuator_inertias
+    zero = 0.0 * D['D2']
+    return ((D['D11'] * qdd1, D['D22'] * qdd2, D['D33'] * qdd3),
+            (zero, D['D23'] * qdd3, D['D23'] * qdd2),
+            (ia1 * qdd1, ia2 * qdd2, ia3 * qdd3),
+            (zero, D['D211'] * qd1 * qd1 + D['D233'] * qd3 * qd3,
+             D['D311'] * qd1 * qd1 + D['D322'] * qd2 * qd2),
+            (qd1 * (D['D112'] * qd2 + D['D113'] * qd3), D['D223'] * qd2 * qd3, zero),
+            (zero, D['D2'], D['D3']))
 
 
 def link_inertia_matrix(arm: ThreeLinkArm, q: npt.ArrayLike) -> np.ndarray:

@@ -191,6 +191,48 @@ def trajectory_arrays(trajectory: JointTrajectory, joint_names, max_points: int)
     return time, q, qd, qdd, derived
 
 
+def state_arrays(state: JointState, joint_names, max_joints: int, order_cache: dict):
+    """
+    Read ``(q, qd)`` of ``joint_names`` from a JointState as lists, in that order.
+
+    ``qd`` is None when the state has no velocities.
+
+    The state may name its joints in any order and name others too (they are
+    ignored). ``order_cache`` keeps the column order of each name tuple seen.
+
+    Raises
+    ------
+    ValueError
+        For more than ``max_joints`` names, missing or repeated joints of the
+        arm, or position and velocity arrays that do not match the names.
+
+    """
+    names = state.name
+    if len(names) > max_joints:
+        raise ValueError(f'the state names {len(names)} joints, more than max_state_joints '
+                         f'({max_joints})')
+    key = tuple(names)
+    order = order_cache.get(key)
+    if order is None:
+        missing = [name for name in joint_names if name not in names]
+        repeated = sorted({name for name in joint_names if names.count(name) > 1})
+        if missing or repeated:
+            details = '; '.join(f'{what} {preview(found)}' for what, found in (
+                ('missing', missing), ('repeated', repeated)) if found)
+            raise ValueError(f'the state lacks joints of this arm: {details}')
+        order = [names.index(name) for name in joint_names]
+        if len(order_cache) >= 64:
+            order_cache.clear()
+        order_cache[key] = order
+    position, velocity = state.position, state.velocity
+    if len(position) != len(names) or len(velocity) not in (0, len(names)):
+        raise ValueError(f'the state has {len(position)} positions and {len(velocity)} '
+                         f'velocities for {len(names)} names')
+    q = [float(position[i]) for i in order]
+    qd = [float(velocity[i]) for i in order] if len(velocity) else None
+    return q, qd
+
+
 def _check_names(names: list, joint_names: list) -> None:
     """Raise ValueError unless ``names`` are ``joint_names`` in some order, saying what differs."""
     if len(names) != len(joint_names):

@@ -16,7 +16,9 @@ and RViz. Points are stamped at the trajectory's start plus their
 ``time_from_start`` and, in real time, published when the node's clock reaches
 that stamp. The arm's geometry, point masses and joint names come from
 ``robot_description`` (:mod:`robot_kinematics.ros.description`); a new arm
-recomputes the last trajectory. Units: rad, rad/s, rad/s^2, N m.
+recomputes the last trajectory. It also turns each measured state on
+``joint_states`` into a live breakdown (:mod:`robot_kinematics.ros.live`), on
+``live/...`` topics apart from the planned ones. Units: rad, rad/s, rad/s^2, N m.
 """
 
 from collections import deque
@@ -26,8 +28,10 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.models import ThreeLinkArm
+from robot_kinematics.core.state_estimator import MAX_WINDOW, StateEstimator
 from robot_kinematics.core.validation import preview, shorten
 from robot_kinematics.ros import conversions, description, parameters, runner
+from robot_kinematics.ros.live import LiveBreakdown
 from robot_kinematics.ros.parameters import Spec
 from robot_kinematics.ros.qos import LATCHED, STREAM, VOLATILE
 from robot_kinematics_msgs.msg import JointTorqueProfile, JointTorques
@@ -41,6 +45,13 @@ PARAMETERS = {
     'playback_rate': Spec(1.0, 'pace of the joint_torques stream: 1 real time, 2 twice as '
                                f'fast, 0 every point at once; else at least {SLOWEST_RATE}',
                           0.0, 1000.0),
+    'playback_joint_states': Spec(True, 'publish each played-back point on joint_states too '
+                                        '(false where a robot publishes its own)'),
+    'state_window': Spec(9, 'samples of joint_states the acceleration is fitted over',
+                         2, MAX_WINDOW),
+    'max_state_gap': Spec(0.1, 'longest gap between two joint_states before the filter '
+                               'resets, s', 1e-6, 3600.0),
+    'max_state_joints': Spec(256, 'most joints a joint_states message may name', 3, 65_536),
     'loop_playback': Spec(False, 'play the last trajectory again, stamped anew, each time its '
                                  'playback ends (for RViz)'),
     'max_points': Spec(100_000, 'largest accepted trajectory, points', 1, 10_000_000),
@@ -67,9 +78,11 @@ def build_model(values: dict, arm: ThreeLinkArm) -> dict:
     if 0.0 < values['playback_rate'] < SLOWEST_RATE:
         raise ValueError(f'playback_rate must be 0 (every point at once) or at least '
                          f'{SLOWEST_RATE}, got {values["playback_rate"]:g}')
+    StateEstimator(values['state_window'], values['max_state_gap'])  # raises what it refuses
     return {'arm': arm, **{name: values[name] for name in (
         'playback_rate', 'loop_playback', 'max_points', 'max_name_length',
-        'max_playback_duration')}}
+        'max_playback_duration', 'playback_joint_states', 'state_window', 'max_state_gap',
+        'max_state_joints')}}
 
 
 class DynamicsNode(Node):
@@ -102,11 +115,13 @@ class DynamicsNode(Node):
         self._trajectory_subscriptions = [
             self.create_subscription(JointTrajectory, 'joint_trajectory', self._on_trajectory,
                                      qos) for qos in (LATCHED, VOLATILE)]
+        self._live = LiveBreakdown(self, self._model)
         description.follow(self, self._use_arm)
         runner.watch_namesakes(self)
 
     def _use(self, model: dict) -> None:
         self._model = model
+        self._live.configure(model)
         self.get_logger().info(f'dynamics parameters updated: {model}')
 
     def _use_arm(self, arm: ThreeLinkArm) -> None:
@@ -114,6 +129,7 @@ class DynamicsNode(Node):
         renamed = arm.joint_names != self._described.joint_names
         self._described = arm
         self._model = build_model(parameters.current_values(self, PARAMETERS), arm)
+        self._live.configure(self._model)
         if self._last_move is not None and renamed:
             self.get_logger().warning('the new robot_description renames the joints; the last '
                                       'trajectory names the old ones and is not recomputed')
@@ -229,9 +245,11 @@ class DynamicsNode(Node):
                                                  playback['frame_id'], playback['names'],
                                                  playback['rows'], k)
             self._torque_publisher.publish(message)
-            self._state_publisher.publish(conversions.joint_state(
-                message.header, message.joint_names, playback['positions'][k],
-                message.total, playback['velocities'][k]))
+            if self._model['playback_joint_states']:
+                self._live.published(int(playback['stamps'][k]))
+                self._state_publisher.publish(conversions.joint_state(
+                    message.header, message.joint_names, playback['positions'][k],
+                    message.total, playback['velocities'][k]))
             for name, publisher in watched.items():
                 publisher.publish(conversions.joint_state(message.header, message.joint_names,
                                                           efforts=getattr(message, name)))

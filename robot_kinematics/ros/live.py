@@ -1,0 +1,124 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+The torque breakdown of a running robot, from its ``joint_states``.
+
+Part of ``dynamics_node``: each ``sensor_msgs/JointState`` on ``joint_states``
+(best effort, so reliable and best-effort publishers both match) gives, at
+the state's own stamp, the per-term breakdown on ``live/joint_torques``
+(``robot_kinematics_msgs/JointTorques``) and the gravity torque alone on
+``live/gravity_torques`` (``sensor_msgs/JointState`` effort, the feed-forward
+of gravity compensation). Positions and velocities come from the message;
+accelerations, and velocities a message lacks, come from
+:class:`~robot_kinematics.core.state_estimator.StateEstimator`. States the
+node publishes itself (its trajectory playback) are not analysed. Units:
+rad, rad/s, rad/s^2, N m.
+"""
+
+from collections import deque
+import math
+import time
+
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from robot_kinematics.core.dynamics import state_torque_terms, TERM_NAMES
+from robot_kinematics.core.state_estimator import StateEstimator
+from robot_kinematics.core.validation import shorten
+from robot_kinematics.ros import conversions
+from robot_kinematics_msgs.msg import JointTorques
+from sensor_msgs.msg import JointState
+
+STATES = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
+                    reliability=ReliabilityPolicy.BEST_EFFORT,
+                    durability=DurabilityPolicy.VOLATILE)
+"""Best effort and volatile: matches reliable and best-effort state publishers alike. Depth
+100, so that a pause of the node (0.1 s at 1 kHz) delays states instead of dropping them."""
+
+LIVE = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
+                  reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
+"""Reliable and volatile, depth 100: reaches reliable and best-effort subscribers."""
+
+WARNING_PERIOD = 5.0
+"""Shortest time between two warnings about the state stream, s."""
+
+ZERO = (0.0, 0.0, 0.0)
+
+OWN_STAMPS = 4096
+"""Stamps of the node's own published states remembered, to skip them when they come back."""
+
+
+class LiveBreakdown:
+    """Subscribes to ``joint_states`` on ``node`` and publishes each state's breakdown."""
+
+    def __init__(self, node, model: dict):
+        self._node = node
+        self._orders = {}
+        self._own_order, self._own = deque(), set()
+        self._said_estimated = False
+        self._warned = {}
+        self.configure(model)
+        self._torque_publisher = node.create_publisher(JointTorques, 'live/joint_torques', LIVE)
+        self._gravity_publisher = node.create_publisher(JointState, 'live/gravity_torques',
+                                                        LIVE)
+        node.create_subscription(JointState, 'joint_states', self._on_state, STATES)
+
+    def configure(self, model: dict) -> None:
+        """Take a new model (arm, window, gap, limits); the filter starts afresh."""
+        self._model = model
+        self._estimator = StateEstimator(model['state_window'], model['max_state_gap'])
+        self._orders.clear()
+
+    def published(self, stamp_ns: int) -> None:
+        """Note a state the node itself published, so that it is not analysed."""
+        if len(self._own_order) >= OWN_STAMPS:
+            self._own.discard(self._own_order.popleft())
+        self._own_order.append(stamp_ns)
+        self._own.add(stamp_ns)
+
+    def _warn(self, kind: str, text: str) -> None:
+        """Warn, at most once per :data:`WARNING_PERIOD` for each kind of trouble."""
+        now = time.monotonic()
+        if now - self._warned.get(kind, -WARNING_PERIOD) >= WARNING_PERIOD:
+            self._warned[kind] = now
+            self._node.get_logger().warning(f'joint_states: {shorten(text, 300)}')
+
+    def _on_state(self, state: JointState) -> None:
+        stamp = conversions.nanoseconds(state.header.stamp)
+        if stamp in self._own:
+            return
+        model = self._model
+        arm = model['arm']
+        try:
+            if stamp <= 0:
+                raise ValueError('a state needs a header.stamp > 0')
+            q, qd = conversions.state_arrays(state, arm.joint_names, model['max_state_joints'],
+                                             self._orders)
+        except ValueError as error:
+            self._estimator.reset()
+            self._warn('input', f'{error}: filter reset')
+            return
+        estimate = self._estimator.update(stamp, q, qd)
+        if estimate.event is not None:
+            self._warn(estimate.kind, estimate.event)
+        if not estimate.accepted:
+            return
+        if qd is None and not self._said_estimated:
+            self._said_estimated = True
+            self._node.get_logger().info('joint_states carry no velocities: estimating them '
+                                         'from the positions')
+        names = list(arm.joint_names)
+        ready = estimate.qdd is not None
+        rows = state_torque_terms(arm, q, estimate.qd if ready else ZERO,
+                                  estimate.qdd if ready else ZERO)
+        self._gravity_publisher.publish(conversions.joint_state(state.header, names, q,
+                                                                rows[-1]))
+        if not ready:
+            return
+        total = tuple(map(sum, zip(*rows)))
+        if not all(map(math.isfinite, total)):
+            self._warn('overflow', 'the torques overflow: filter reset')
+            self._estimator.reset()
+            return
+        terms = {name: [row] for name, row in zip(TERM_NAMES, rows)}
+        terms['total'] = [total]
+        self._torque_publisher.publish(conversions.torque_message(
+            stamp, state.header.frame_id, names, terms, 0))
