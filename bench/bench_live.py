@@ -99,7 +99,7 @@ def measure(node, received, rate: int) -> dict:
             time.sleep(wait)  # releases the GIL to the receiving thread
         sent.append(publish(node, k * period))
     time.sleep(0.5)
-    answered = {stamp: arrival for stamp, arrival in received}
+    answered = dict(received)
     latencies = np.array([answered[s] - s for s in sent if s in answered]) * 1e-6
     p50, p99 = (np.percentile(latencies, [50, 99]) if len(latencies) else (np.inf, np.inf))
     share = len(latencies) / count
