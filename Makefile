@@ -1,5 +1,5 @@
 # The project's commands; each sets up .venv (pinned) first when it is missing.
-.PHONY: run test bench stress venv clean
+.PHONY: run test bench bench-peers stress venv clean
 
 venv:
 	@scripts/bootstrap
@@ -10,8 +10,14 @@ run: venv
 test: venv
 	@.venv/bin/python -m pytest
 
-bench: venv
+# The peers the benchmarks compare with (bench/requirements.txt); never needed by the tests.
+bench-peers: venv
+	@.venv/bin/python -m pip --disable-pip-version-check --quiet install \
+	  -r bench/requirements.txt -c constraints.txt
+
+bench: bench-peers
 	@.venv/bin/python bench/run_all.py
+	@.venv/bin/python bench/peers.py
 	@.venv/bin/python bench/bench_ros.py
 	@.venv/bin/python bench/bench_live.py
 

@@ -4,7 +4,9 @@
 Benchmarks of the nodes over Fast DDS on loopback: ``make bench``.
 
 1. ``solve_ik`` round trips from one client, one call at a time: p50 and p99
-   latency, and the sustained call rate.
+   latency and the sustained call rate, beside the same figures of an empty
+   ``std_srvs/Trigger`` service with the same QoS and runner
+   (``bench/empty_service.py``), the floor any rclpy service costs here.
 2. End to end: a 1,000-point trajectory published to ``dynamics_node``
    (``playback_rate`` 0: every point at once) until its last ``joint_torques``
    message is received, and until its ``joint_torque_profile``.
@@ -13,6 +15,8 @@ Each node runs in its own process on a private domain with localhost discovery.
 """
 
 import os
+import pathlib
+import subprocess
 import sys
 import time
 
@@ -30,7 +34,9 @@ def main():
     env = processes.isolated_environment(domain)
     os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')})
     started = [processes.start_node('ik_service_node', env=env),
-               processes.start_node('dynamics_node', ('-p', 'playback_rate:=0.0'), env=env)]
+               processes.start_node('dynamics_node', ('-p', 'playback_rate:=0.0'), env=env),
+               subprocess.Popen([sys.executable, str(pathlib.Path(__file__).with_name(
+                   'empty_service.py'))], env=env, start_new_session=True)]
     import rclpy
     rclpy.init()
     node = rclpy.create_node('bench_client')
@@ -44,12 +50,10 @@ def main():
             processes.stop(process)
 
 
-def service_latency(node):
+def time_calls(node, client, request) -> tuple[np.ndarray, float]:
+    """Call ``client`` :data:`CALLS` times, one at a time; return latencies (s) and calls/s."""
     from robot_kinematics.ros import client as ros_client
-    client = ros_client.solve_ik_client(node)
     executor = ros_client.executor_for(node)
-    request = ros_client.solve_ik_request([0.5185019, 0.1632274, 0.3413613],
-                                          [-0.6095402, 0.6151917, 0.1710101, 0.4698463])
     for _ in range(100):
         ros_client.call(node, client, request, 30.0)
     latencies = np.empty(CALLS)
@@ -60,12 +64,33 @@ def service_latency(node):
         while not future.done():
             executor.spin_once(timeout_sec=1.0)
         latencies[k] = time.perf_counter() - sent
-    elapsed = time.perf_counter() - start
-    p50, p99 = np.percentile(latencies, [50, 99]) * 1e3
-    print(f'solve_ik round trip over {CALLS} calls: p50 {p50:.3f} ms (target < 2 ms), '
-          f'p99 {p99:.3f} ms (target < 10 ms), max {latencies.max() * 1e3:.3f} ms')
-    print(f'solve_ik sustained rate, one call at a time: {CALLS / elapsed:,.0f} calls/s '
-          f'(target >= 500)')
+    return latencies, CALLS / (time.perf_counter() - start)
+
+
+def service_latency(node):
+    from robot_kinematics.ros import client as ros_client
+    from robot_kinematics.ros.qos import SERVICE
+    from std_srvs.srv import Trigger
+    request = ros_client.solve_ik_request([0.5185019, 0.1632274, 0.3413613],
+                                          [-0.6095402, 0.6151917, 0.1710101, 0.4698463])
+    solve = ros_client.solve_ik_client(node)
+    empty = node.create_client(Trigger, 'empty', qos_profile=SERVICE)
+    # Alternate the two, so that both see the same state of the machine.
+    runs = {'solve_ik': [], 'empty': []}
+    for _ in range(2):
+        runs['solve_ik'].append(time_calls(node, solve, request))
+        runs['empty'].append(time_calls(node, empty, Trigger.Request()))
+    figures = {}
+    for name, results in runs.items():
+        latencies = np.concatenate([r[0] for r in results])
+        p50, p99 = np.percentile(latencies, [50, 99]) * 1e3
+        figures[name] = (p50, p99, np.mean([r[1] for r in results]))
+    (p50, p99, rate), (floor50, floor99, floor_rate) = figures['solve_ik'], figures['empty']
+    print(f'solve_ik round trip over {2 * CALLS} calls: p50 {p50:.3f} ms, p99 {p99:.3f} ms; '
+          f'empty service: p50 {floor50:.3f} ms, p99 {floor99:.3f} ms; '
+          f'ratio {p50 / floor50:.2f}x (target <= 1.5x)')
+    print(f'sustained, one call at a time: solve_ik {rate:,.0f} calls/s, empty service '
+          f'{floor_rate:,.0f} calls/s; ratio {rate / floor_rate:.2f} (target >= 0.67)')
 
 
 def end_to_end(node):

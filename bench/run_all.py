@@ -6,7 +6,7 @@ Benchmarks of the numerical core, on one core: ``make bench``.
 Prints per-item time and throughput (best of several repeats, after a warm-up)
 for batch and single-pose IK, the batch torque breakdown and trajectory
 generation, the peak memory of the 1e6-sample breakdown, and the targets of
-issue 2. Not part of the test suite.
+issue 10. Not part of the test suite.
 """
 
 import os
@@ -69,20 +69,21 @@ def main():
     # First, while this process is small: a child's peak RSS starts from its parent's.
     traced, resident = peak_memory_of_breakdown(1_000_000)
     print(f'{"peak memory, breakdown N=1e6":<38} {traced:9.1f} MiB allocated by NumPy, '
-          f'{resident:.1f} MiB peak RSS of the process  target < 1024 MiB')
+          f'{resident:.1f} MiB peak RSS of the process  target < 300 MiB')
     for n in (100_000, 1_000_000):
         poses = forward_kinematics(arm6.chain, rng.uniform(-np.pi, np.pi, (n, 6)))
         seconds = best_time(lambda: solve_ik(arm6, poses), 3 if n > 100_000 else 7)
         report(f'batch IK, 8 solutions + residuals, N={n:.0e}', seconds, n, 'pose',
-               'target >= 1,000,000 pose/s')
+               f'{8 * n / seconds:,.0f} solutions/s, target >= 8,000,000')
     pose = poses[0]
     seconds = best_time(lambda: [solve_ik(arm6, pose) for _ in range(1000)], 5)
-    report('single-pose IK', seconds, 1000, 'pose', 'target < 50 us/pose')
+    report('single-pose IK, 8 solutions', seconds, 1000, 'pose',
+           f'{seconds / 8000 * 1e6:.1f} us/solution, target < 6')
     for n in (100_000, 1_000_000):
         q, qd, qdd = rng.normal(size=(3, n, 3))
         seconds = best_time(lambda: joint_torque_terms(arm3, q, qd, qdd), 3 if n > 100_000 else 7)
         report(f'torque breakdown, N={n:.0e}', seconds, n, 'sample',
-               'target >= 5,000,000 sample/s')
+               'target >= 10,000,000 sample/s at 1e6')
     start, end = (0.4, -0.25, 0.0), (0.4, 0.25, 0.5)
     period = move_duration(start, end, 0.5) / 10_000  # 1e4 intervals of the 0.5 m/s move
     seconds = best_time(lambda: straight_line(arm3, start, end, 0.5, period), 7)

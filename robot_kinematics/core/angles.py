@@ -2,8 +2,12 @@
 # SPDX-License-Identifier: Apache-2.0
 """Angle helpers, in radians."""
 
+import math
+
 import numpy as np
 import numpy.typing as npt
+
+TURN = 2.0 * math.pi
 
 
 def wrap_to_pi(angle: npt.ArrayLike) -> np.ndarray:
@@ -13,4 +17,9 @@ def wrap_to_pi(angle: npt.ArrayLike) -> np.ndarray:
     .. math:: w = x - 2\pi \lceil (x - \pi) / 2\pi \rceil
     """
     angle = np.asarray(angle, dtype=np.float64)
-    return angle - 2.0 * np.pi * np.ceil((angle - np.pi) / (2.0 * np.pi))
+    return angle - TURN * np.ceil((angle - np.pi) / TURN)
+
+
+def wrap_angle(angle: float) -> float:
+    """Wrap one angle (a Python float) to (-pi, pi], as :func:`wrap_to_pi` does."""
+    return angle - TURN * math.ceil((angle - math.pi) / TURN)

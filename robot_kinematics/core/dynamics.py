@@ -98,16 +98,16 @@ def _coefficients(arm: ThreeLinkArm, q, xp=ARRAY) -> dict:
     }
 
 
-def _states(q, qd=None, qdd=None) -> list[np.ndarray]:
-    """Validate joint states of shape (N, 3) and return them transposed to (3, N)."""
+def _states(q, qd=None, qdd=None, transpose: bool = True) -> list[np.ndarray]:
+    """Validate joint states of shape (N, 3); return them transposed to (3, N) views."""
     arrays = []
     for name, value in (('q', q), ('qd', qd), ('qdd', qdd)):
         if value is not None:
-            arrays.append(np.ascontiguousarray(rows(value, name, 3).T))
+            arrays.append(rows(value, name, 3).T)
     if len({a.shape for a in arrays}) > 1:
         shapes = [a.T.shape for a in arrays]
         raise ValueError(f'q, qd and qdd must have the same shape, got {shapes}')
-    return arrays
+    return [np.ascontiguousarray(a) for a in arrays] if transpose else arrays
 
 
 def joint_torque_terms(arm: ThreeLinkArm, q: npt.ArrayLike, qd: npt.ArrayLike,
@@ -128,11 +128,14 @@ def joint_torque_terms(arm: ThreeLinkArm, q: npt.ArrayLike, qd: npt.ArrayLike,
         Six arrays of shape (N, 3), N m; ``.total`` is their sum.
 
     """
-    q, qd, qdd = _states(q, qd, qdd)
+    # Transposed a block at a time: whole (3, N) copies of the inputs would add their size
+    # again to the peak memory.
+    q, qd, qdd = _states(q, qd, qdd, transpose=False)
     terms = np.empty((len(TERM_NAMES), 3, q.shape[1]))
     for start in range(0, q.shape[1], BLOCK_SIZE):
         block = slice(start, start + BLOCK_SIZE)
-        _terms_block(arm, q[:, block], qd[:, block], qdd[:, block], terms[:, :, block])
+        _terms_block(arm, *(np.ascontiguousarray(a[:, block]) for a in (q, qd, qdd)),
+                     terms[:, :, block])
     return TorqueTerms(*(term.T for term in terms))
 
 

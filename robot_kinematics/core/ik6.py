@@ -28,11 +28,12 @@ symmetry about the base axis: ``(theta1 + pi, pi - theta2, -theta3,
 
 from dataclasses import dataclass
 from enum import IntEnum
+import math
 
 import numpy as np
 import numpy.typing as npt
 
-from robot_kinematics.core.angles import wrap_to_pi
+from robot_kinematics.core.angles import TURN, wrap_angle, wrap_to_pi
 from robot_kinematics.core.backend import ARRAY, SCALAR
 from robot_kinematics.core.dh import compose
 from robot_kinematics.core.models import SixLinkArm
@@ -66,7 +67,7 @@ POSITION_BOUND = 1e6
 """Largest accepted tool coordinate, m: far beyond any reach, and it keeps every
 intermediate value finite."""
 
-TURN = 2.0 * np.pi
+HALF_OVER_ROOT_TWO = 0.5 / math.sqrt(2.0)
 
 NEAR_SINGULAR = 1e-3
 """A solution out of reach with the wrist point closer than this to the base axis (m), or
@@ -214,11 +215,10 @@ def _solve_one(arm: SixLinkArm, pose: np.ndarray, wrap, tolerance):
     if _not_rigid(*columns):
         raise _not_a_transform(0)
     solutions, status = _eight_solutions(arm, *columns[0:4:2], columns[3], tolerance, SCALAR)
-    q = np.array(solutions)
     if wrap:
-        q = wrap_to_pi(q)
-    residuals = np.array([_residuals(arm, row, columns[:4], SCALAR) for row in q.tolist()])
-    return q, np.array(status, dtype=np.int8), residuals[:, 0], residuals[:, 1]
+        solutions = [[wrap_angle(angle) for angle in row] for row in solutions]
+    residuals = np.array([_residuals(arm, row, columns[:4], SCALAR) for row in solutions])
+    return np.array(solutions), np.array(status, dtype=np.int8), residuals[:, 0], residuals[:, 1]
 
 
 def _solve_block(arm: SixLinkArm, pose: np.ndarray, wrap, tolerance):
@@ -485,7 +485,7 @@ def _residuals(arm: SixLinkArm, q, goal, xp):
     chord_sq = ((nx - gnx) ** 2 + (ny - gny) ** 2 + (nz - gnz) ** 2
                 + (ox - gox) ** 2 + (oy - goy) ** 2 + (oz - goz) ** 2
                 + (ax - gax) ** 2 + (ay - gay) ** 2 + (az - gaz) ** 2)
-    half_chord = xp.minimum(xp.sqrt(chord_sq) * (0.5 / np.sqrt(2.0)), 1.0)
+    half_chord = xp.minimum(xp.sqrt(chord_sq) * HALF_OVER_ROOT_TWO, 1.0)
     return xp.sqrt(position_sq), 2.0 * xp.asin(half_chord)
 
 

@@ -51,16 +51,29 @@ def pose_matrices(position: npt.ArrayLike, quaternion_xyzw: npt.ArrayLike) -> np
     if index is not None:
         raise SampleError(index, f'quaternion {index} has norm {np.ravel(norm)[index]:.6g}, '
                           f'not 1 (a rotation needs a unit quaternion)')
+    if position.ndim == 1 and quaternion.ndim == 1:
+        return _one_pose(position.tolist(), (quaternion / norm).tolist())
     x, y, z, w = np.moveaxis(quaternion / norm[..., None], -1, 0)
     pose = np.zeros(np.broadcast_shapes(position.shape[:-1], quaternion.shape[:-1]) + (4, 4))
-    rows = ((1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)),
-            (2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)),
-            (2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)))
-    for i, row in enumerate(rows):
+    for i, row in enumerate(_rotation_rows(x, y, z, w)):
         pose[..., i, :3] = np.stack(row, axis=-1)
     pose[..., :3, 3] = position
     pose[..., 3, 3] = 1.0
     return pose
+
+
+def _rotation_rows(x, y, z, w):
+    """Return the rows of the rotation of unit quaternion ``(x, y, z, w)``: floats or arrays."""
+    return ((1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)),
+            (2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)),
+            (2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)))
+
+
+def _one_pose(position: list, quaternion: list) -> np.ndarray:
+    """Build one transform on Python floats: no per-element array overhead."""
+    rows = _rotation_rows(*quaternion)
+    return np.array([[*rows[0], position[0]], [*rows[1], position[1]],
+                     [*rows[2], position[2]], [0.0, 0.0, 0.0, 1.0]])
 
 
 def quaternions_from_matrices(rotation: npt.ArrayLike) -> np.ndarray:

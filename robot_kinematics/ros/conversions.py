@@ -275,11 +275,21 @@ def torque_rows(terms: TorqueTerms) -> dict:
 def torque_message(stamp_ns: int, frame_id: str, joint_names: list, rows: dict,
                    k: int) -> JointTorques:
     """Build the JointTorques message of point ``k`` of :func:`torque_rows`, at ``stamp_ns``."""
-    message = JointTorques(header=Header(stamp=time_from_nanoseconds(stamp_ns),
-                                         frame_id=frame_id), joint_names=joint_names)
+    message = JointTorques(header=Header(frame_id=frame_id), joint_names=joint_names)
+    refill_torque_message(message, stamp_ns, rows, k)
+    return message
+
+
+def refill_torque_message(message: JointTorques, stamp_ns: int, rows: dict, k: int) -> None:
+    """
+    Overwrite ``message``'s stamp and terms with point ``k`` of :func:`torque_rows`.
+
+    ``publish`` serialises a message when it is called, so one message object
+    can carry a whole playback, without building one per point.
+    """
+    message.header.stamp.sec, message.header.stamp.nanosec = divmod(stamp_ns, NANOSECONDS)
     for name, values in rows.items():
         setattr(message, name, array('d', values[k]))
-    return message
 
 
 def torque_profile_message(start_ns: int, frame_id: str, joint_names, time: np.ndarray,

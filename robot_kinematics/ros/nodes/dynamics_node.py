@@ -21,6 +21,7 @@ recomputes the last trajectory. It also turns each measured state on
 ``live/...`` topics apart from the planned ones. Units: rad, rad/s, rad/s^2, N m.
 """
 
+from array import array
 from collections import deque
 
 import numpy as np
@@ -36,6 +37,7 @@ from robot_kinematics.ros.parameters import Spec
 from robot_kinematics.ros.qos import LATCHED, STREAM, VOLATILE
 from robot_kinematics_msgs.msg import JointTorqueProfile, JointTorques
 from sensor_msgs.msg import JointState
+from std_msgs.msg import Header
 from trajectory_msgs.msg import JointTrajectory
 
 PAPER = ThreeLinkArm()
@@ -238,20 +240,26 @@ class DynamicsNode(Node):
     def _publish(self, playback: dict, end: int) -> None:
         watched = {name: publisher for name, publisher in self._term_publishers.items()
                    if publisher.get_subscription_count()}
+        # The node's own live subscription to joint_states is always one of the matches.
+        states = (self._model['playback_joint_states']
+                  and self._state_publisher.get_subscription_count() > 1)
+        names = playback['names']
+        message = JointTorques(header=Header(frame_id=playback['frame_id']), joint_names=names)
+        state = JointState(header=message.header, name=names)  # one header: one stamp
         for k in range(playback['next'], end):
             if not self.context.ok():
                 return
-            message = conversions.torque_message(int(playback['stamps'][k]),
-                                                 playback['frame_id'], playback['names'],
-                                                 playback['rows'], k)
+            stamp = int(playback['stamps'][k])
+            conversions.refill_torque_message(message, stamp, playback['rows'], k)
             self._torque_publisher.publish(message)
-            if self._model['playback_joint_states']:
-                self._live.published(int(playback['stamps'][k]))
-                self._state_publisher.publish(conversions.joint_state(
-                    message.header, message.joint_names, playback['positions'][k],
-                    message.total, playback['velocities'][k]))
+            if states:
+                self._live.published(stamp)
+                state.position = array('d', playback['positions'][k])
+                state.velocity = array('d', playback['velocities'][k])
+                state.effort = message.total
+                self._state_publisher.publish(state)
             for name, publisher in watched.items():
-                publisher.publish(conversions.joint_state(message.header, message.joint_names,
+                publisher.publish(conversions.joint_state(message.header, names,
                                                           efforts=getattr(message, name)))
             playback['next'] = k + 1
 
