@@ -24,6 +24,7 @@ from robot_kinematics.core.dynamics import state_torque_terms, TERM_NAMES
 from robot_kinematics.core.state_estimator import StateEstimator
 from robot_kinematics.core.validation import shorten
 from robot_kinematics.ros import conversions
+from robot_kinematics.ros.qos import QUIET, QUIET_SUBSCRIPTION
 from robot_kinematics_msgs.msg import JointTorques
 from sensor_msgs.msg import JointState
 
@@ -56,10 +57,12 @@ class LiveBreakdown:
         self._said_estimated = False
         self._warned = {}
         self.configure(model)
-        self._torque_publisher = node.create_publisher(JointTorques, 'live/joint_torques', LIVE)
+        self._torque_publisher = node.create_publisher(JointTorques, 'live/joint_torques', LIVE,
+                                                       event_callbacks=QUIET)
         self._gravity_publisher = node.create_publisher(JointState, 'live/gravity_torques',
-                                                        LIVE)
-        node.create_subscription(JointState, 'joint_states', self._on_state, STATES)
+                                                        LIVE, event_callbacks=QUIET)
+        node.create_subscription(JointState, 'joint_states', self._on_state, STATES,
+                                 event_callbacks=QUIET_SUBSCRIPTION)
 
     def configure(self, model: dict) -> None:
         """Take a new model (arm, window, gap, limits); the filter starts afresh."""

@@ -7,6 +7,7 @@ README, "Topics and QoS", lists which topic uses which, with the matching
 ``ros2 topic echo`` flags.
 """
 
+from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 LATCHED = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST,
@@ -33,3 +34,13 @@ responses of many concurrent clients wait instead of being dropped. With 8 clien
 one at a time on this 2-core machine, the services default (keep-last 10) lost 19 of 6,179
 responses and keep-last 100 lost 2-7 in 7,000-13,000; keep-all lost none of 14,136
 (``bench/stress_nodes.py``)."""
+
+QUIET = PublisherEventCallbacks(use_default_callbacks=False)
+"""Event callbacks for the dynamics node's publishers: none. rclpy otherwise gives every
+publisher two default handlers (incompatible QoS and type warnings, which the subscriber's
+side logs as well), and each handler is one more entity in every executor wait: with 13
+publishers they were two thirds of the node's time per joint state at 1 kHz."""
+
+QUIET_SUBSCRIPTION = SubscriptionEventCallbacks(use_default_callbacks=False)
+"""The same for a subscription whose QoS matches every publisher (best effort), or whose
+mismatch is expected (the transient-local twin of a volatile subscription)."""

@@ -34,7 +34,7 @@ from robot_kinematics.core.validation import preview, shorten
 from robot_kinematics.ros import conversions, description, parameters, runner
 from robot_kinematics.ros.live import LiveBreakdown
 from robot_kinematics.ros.parameters import Spec
-from robot_kinematics.ros.qos import LATCHED, STREAM, VOLATILE
+from robot_kinematics.ros.qos import LATCHED, QUIET, QUIET_SUBSCRIPTION, STREAM, VOLATILE
 from robot_kinematics_msgs.msg import JointTorqueProfile, JointTorques
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Header
@@ -96,12 +96,15 @@ class DynamicsNode(Node):
         self._model = parameters.manage(self, PARAMETERS,
                                         lambda values: build_model(values, self._described),
                                         self._use)
-        self._state_publisher = self.create_publisher(JointState, 'joint_states', STREAM)
-        self._torque_publisher = self.create_publisher(JointTorques, 'joint_torques', STREAM)
-        self._profile_publisher = self.create_publisher(JointTorqueProfile,
-                                                        'joint_torque_profile', LATCHED)
-        self._term_publishers = {name: self.create_publisher(JointState, f'joint_torques/{name}',
-                                                             STREAM) for name in TERM_NAMES}
+        self._state_publisher = self.create_publisher(JointState, 'joint_states', STREAM,
+                                                      event_callbacks=QUIET)
+        self._torque_publisher = self.create_publisher(JointTorques, 'joint_torques', STREAM,
+                                                       event_callbacks=QUIET)
+        self._profile_publisher = self.create_publisher(
+            JointTorqueProfile, 'joint_torque_profile', LATCHED, event_callbacks=QUIET)
+        self._term_publishers = {name: self.create_publisher(
+            JointState, f'joint_torques/{name}', STREAM, event_callbacks=QUIET)
+            for name in TERM_NAMES}
         self._playback = None
         self._last_move = None
         self._timer = self.create_timer(TICK_NS[0] * 1e-9, self._play)
@@ -116,7 +119,8 @@ class DynamicsNode(Node):
         self._seen = deque(maxlen=32)
         self._trajectory_subscriptions = [
             self.create_subscription(JointTrajectory, 'joint_trajectory', self._on_trajectory,
-                                     qos) for qos in (LATCHED, VOLATILE)]
+                                     qos, event_callbacks=events)
+            for qos, events in ((LATCHED, QUIET_SUBSCRIPTION), (VOLATILE, None))]
         self._live = LiveBreakdown(self, self._model)
         description.follow(self, self._use_arm)
         runner.watch_namesakes(self)
