@@ -25,8 +25,7 @@ from robot_kinematics.ros.conversions import nanoseconds, profile_terms, seconds
 from robot_kinematics.ros.qos import LATCHED, STREAM
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, String
-from test_ros_pipeline import EVERY_MOVE, point, prime, publish, trajectory
-from trajectory_msgs.msg import JointTrajectory
+from test_ros_pipeline import every_trajectory, point, prime, publish, trajectory
 
 TIMEOUT = 20.0
 PAPER = ThreeLinkArm()
@@ -46,12 +45,8 @@ def nodes(launch, client_node):
 
 @pytest.fixture
 def trajectories(client_node, nodes):
-    received = []
-    subscription = client_node.create_subscription(JointTrajectory, 'joint_trajectory',
-                                                   received.append, EVERY_MOVE)
-    ros_client.wait_until(client_node, lambda: received, TIMEOUT, 'the latched trajectory')
-    yield received
-    client_node.destroy_subscription(subscription)
+    with every_trajectory(client_node) as received:
+        yield received
 
 
 def on_the_line(arm, message) -> bool:

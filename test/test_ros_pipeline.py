@@ -7,6 +7,7 @@ Every test publishes or asks for what it checks and identifies it by its own
 stamp, so each passes alone and in any order.
 """
 
+import contextlib
 import time
 
 from builtin_interfaces.msg import Duration
@@ -54,15 +55,24 @@ def profiles(client_node):
     return ros_client.ProfileCollector(client_node)
 
 
+@contextlib.contextmanager
+def every_trajectory(node):
+    """Collect every trajectory_node publication from now on (the latched one first)."""
+    received = []
+    subscription = node.create_subscription(JointTrajectory, 'joint_trajectory',
+                                            received.append, EVERY_MOVE)
+    try:
+        ros_client.wait_until(node, lambda: received, TIMEOUT, 'the latched trajectory')
+        yield received
+    finally:
+        node.destroy_subscription(subscription)
+
+
 @pytest.fixture
 def trajectories(client_node, pipeline):
     """Every trajectory_node publication from now on (the latched one first)."""
-    received = []
-    subscription = client_node.create_subscription(JointTrajectory, 'joint_trajectory',
-                                                   received.append, EVERY_MOVE)
-    ros_client.wait_until(client_node, lambda: received, TIMEOUT, 'the latched trajectory')
-    yield received
-    client_node.destroy_subscription(subscription)
+    with every_trajectory(client_node) as received:
+        yield received
 
 
 def expected_move(speed, period=0.01):
