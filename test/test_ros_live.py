@@ -164,7 +164,9 @@ def check(outputs, start, stamps, with_velocities):
     fitted = windows(accepted, MAX_GAP * 1e9)
     needed = 2 if with_velocities else 3
     checked = 0
-    for stamp in accepted:
+    # The first window's states may have been taken while this client's reader was still
+    # matching, leaving no output here: the windows are known from the second one on.
+    for stamp in accepted[WINDOW:]:
         t = np.array([(stamp - start) * 1e-9])
         q, qd, qdd = (motion.derivative(t, order)[0] for order in range(3))
         np.testing.assert_allclose(gravity[stamp].effort, gravity_torque(ARM, q[None])[0],
@@ -176,15 +178,10 @@ def check(outputs, start, stamps, with_velocities):
             continue
         message = torques[stamp]
         qdd_estimate = np.array(message.actuator_inertia) / np.array(ARM.actuator_inertias)
-        velocity_bound, acceleration_bound = motion.error_bounds(window, with_velocities)
+        _, acceleration_bound = motion.error_bounds(window, with_velocities)
         assert (np.abs(qdd_estimate - qdd) <= acceleration_bound + 1e-12).all(), stamp
-        if with_velocities:
-            qd_used = qd
-        else:
-            # The velocity terms are the core's at some velocity within the filter's bound.
-            qd_used = None
-        exact = joint_torque_terms(ARM, q[None], (qd if qd_used is None else qd_used)[None],
-                                   qdd_estimate[None])
+        # The inertial terms and gravity do not depend on the (estimated or given) velocity.
+        exact = joint_torque_terms(ARM, q[None], qd[None], qdd_estimate[None])
         for name in ('effective_inertia', 'coupling_inertia', 'gravity'):
             np.testing.assert_allclose(getattr(message, name), getattr(exact, name)[0],
                                        rtol=1e-9, atol=1e-12, err_msg=name)
@@ -193,7 +190,7 @@ def check(outputs, start, stamps, with_velocities):
                 np.testing.assert_allclose(getattr(message, name), getattr(exact, name)[0],
                                            rtol=0, atol=1e-12, err_msg=name)
         checked += 1
-    assert checked >= len(accepted) - WINDOW
+    assert checked >= len(accepted) - 2 * WINDOW
 
 
 @pytest.mark.parametrize('rate_hz, count', [(100.0, 200), (500.0, 300)])
@@ -230,9 +227,14 @@ def test_gaps_nan_missing_joints_and_repeats_reset_or_drop_with_a_warning(
     gravity = sorted(nanoseconds(m.header.stamp) for m in outputs['gravity']
                      if nanoseconds(m.header.stamp) in set(stamps.tolist()))
     torques = {nanoseconds(m.header.stamp): m for m in outputs['torques']}
-    current = []
+    # From the first reset on: before it, states the node took while this client's reader was
+    # still matching can have left no output here, so their window is not known.
+    current, checking = [], False
     for stamp in gravity:
+        checking = checking or stamp in cuts
         current = ([] if stamp in cuts else current)[-WINDOW + 1:] + [stamp]
+        if not checking:
+            continue
         if len(current) < 2:
             assert stamp not in torques
             continue
