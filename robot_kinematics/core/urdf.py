@@ -289,7 +289,8 @@ def _serial_chain(robot) -> list:
     children = {joint.find('child').get('link') for joint in joints}
     declared = {link.get('name') for link in robot.findall('link')}
     if not children <= declared:
-        raise ValueError(f'joints name undeclared links: {preview(sorted(children - declared))}')
+        raise ValueError(f'joints name undeclared links: '
+                         f'{preview(sorted(children - declared, key=str))}')
     roots = [link.get('name') for link in robot.findall('link')
              if link.get('name') not in children]
     if len(roots) != 1:

@@ -1,19 +1,21 @@
 # Copyright 2026 The robot_kinematics authors
 # SPDX-License-Identifier: Apache-2.0
 """
-Following the 3-link arm's ``robot_description``, its one source of geometry.
+Following the 3-link arm's ``robot_description``, the one source of its model.
 
 ``trajectory_node`` and ``dynamics_node`` both read the arm's lengths, point
 masses, rotor inertias, gravity and joint names from the ``robot_description``
-topic (``std_msgs/String``,
-reliable and transient local, as ``robot_state_publisher`` and
-``description_node`` publish it). Until a description arrives they use the
-paper's arm; a description that is not the paper's structure is refused with a
-warning naming what differs, and the node keeps the arm it has.
+topic (``std_msgs/String``, reliable and transient local, as
+``robot_state_publisher`` and ``description_node`` publish it). Until a
+description arrives they use the paper's arm; a description that is not the
+paper's structure is refused with a warning naming what differs, and the node
+keeps the arm it has. A description longer than
+:data:`~robot_kinematics.core.urdf.MAX_DESCRIPTION_LENGTH` is refused before it
+is parsed.
 """
 
 from robot_kinematics.core.models import ThreeLinkArm
-from robot_kinematics.core.urdf import MAX_DESCRIPTION_LENGTH, three_link_from_urdf
+from robot_kinematics.core.urdf import three_link_from_urdf
 from robot_kinematics.core.validation import shorten
 from robot_kinematics.ros.qos import LATCHED
 from std_msgs.msg import String
@@ -27,9 +29,13 @@ def follow(node, use) -> None:
 
     def on_description(message: String) -> None:
         try:
-            arm = three_link_from_urdf(message.data, max_length=MAX_DESCRIPTION_LENGTH)
+            arm = three_link_from_urdf(message.data)
         except ValueError as error:
             node.get_logger().warning(f'refused a robot_description: {shorten(str(error), 500)}')
+            return
+        except Exception as error:  # a subscription callback must not end the node
+            node.get_logger().error(f'failed on a robot_description: '
+                                    f'{shorten(repr(error), 500)}')
             return
         if arm != state['arm']:
             state['arm'] = arm
