@@ -17,7 +17,7 @@ is parsed.
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.urdf import three_link_from_urdf
 from robot_kinematics.core.validation import shorten
-from robot_kinematics.ros.qos import LATCHED
+from robot_kinematics.ros.qos import LATCHED, QUIET_SUBSCRIPTION
 from std_msgs.msg import String
 
 TOPIC = 'robot_description'
@@ -45,4 +45,5 @@ def follow(node, use) -> None:
                 f'm/s^2, joints {list(arm.joint_names)}')
             use(arm)
 
-    node.create_subscription(String, TOPIC, on_description, LATCHED)
+    node.create_subscription(String, TOPIC, on_description, LATCHED,
+                             event_callbacks=QUIET_SUBSCRIPTION)

@@ -42,5 +42,5 @@ side logs as well), and each handler is one more entity in every executor wait: 
 publishers they were two thirds of the node's time per joint state at 1 kHz."""
 
 QUIET_SUBSCRIPTION = SubscriptionEventCallbacks(use_default_callbacks=False)
-"""The same for a subscription whose QoS matches every publisher (best effort), or whose
-mismatch is expected (the transient-local twin of a volatile subscription)."""
+"""The same for the dynamics node's subscriptions: a publisher whose QoS does not match still
+logs the warning on its own side. 590 instead of 690 us of CPU a joint state at 1 kHz."""

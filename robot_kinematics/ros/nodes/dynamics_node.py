@@ -120,7 +120,7 @@ class DynamicsNode(Node):
         self._trajectory_subscriptions = [
             self.create_subscription(JointTrajectory, 'joint_trajectory', self._on_trajectory,
                                      qos, event_callbacks=events)
-            for qos, events in ((LATCHED, QUIET_SUBSCRIPTION), (VOLATILE, None))]
+            for qos, events in ((LATCHED, QUIET_SUBSCRIPTION), (VOLATILE, QUIET_SUBSCRIPTION))]
         self._live = LiveBreakdown(self, self._model)
         description.follow(self, self._use_arm)
         runner.watch_namesakes(self)
