@@ -4,7 +4,7 @@
 The ROS subcommands of ``robot-kinematics``, for users without ros2cli.
 
 ``ros solve`` calls ``solve_ik``, ``ros echo-torques`` prints ``joint_torques``
-as a table, ``ros up`` runs the three nodes in one process. They use the
+as a table, ``ros up`` runs the four nodes in one process. They use the
 environment's ROS_DOMAIN_ID like any ROS 2 tool.
 """
 

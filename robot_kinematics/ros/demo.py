@@ -1,9 +1,10 @@
 # Copyright 2026 The robot_kinematics authors
 # SPDX-License-Identifier: Apache-2.0
 """
-The main job over DDS: the paper's experiment run through the three nodes.
+The main job over DDS: the paper's experiment run through the nodes.
 
-Starts ``ik_service_node``, ``trajectory_node`` and ``dynamics_node`` as
+Starts ``ik_service_node``, ``trajectory_node``, ``dynamics_node`` and
+``description_node`` as
 separate processes (each in its own process group) on a private ROS domain
 with localhost discovery, calls ``solve_ik`` with Table 1's pose, lets the
 trajectory node publish at 0.5 and then 1.0 m/s, collects the dynamics node's
