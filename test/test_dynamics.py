@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from robot_kinematics.core.dynamics import gravity_torque, joint_torque_terms, link_inertia_matrix
-from robot_kinematics.core.dynamics import mass_matrix, TERM_NAMES, velocity_coefficients
+from robot_kinematics.core.dynamics import mass_matrix, state_torque_terms, TERM_NAMES
+from robot_kinematics.core.dynamics import velocity_coefficients
 from robot_kinematics.core.models import ThreeLinkArm
 
 ATOL = 1e-7  # N m; the reference's finite differences are good to about 1e-9
@@ -52,6 +53,21 @@ def test_every_term_matches_the_lagrangian(arm, states):
                                        err_msg=name)
         np.testing.assert_allclose(terms.total[k], lagrangian.torques(arm, q[k], qd[k], qdd[k]),
                                    rtol=0, atol=ATOL)
+
+
+@pytest.mark.parametrize('arm', [ThreeLinkArm(), ThreeLinkArm(lengths=(0.3, 0.7, 0.2),
+                                                              masses=(1.0, 2.5, 4.0),
+                                                              actuator_inertias=(0.1, 0.2, 0.3),
+                                                              gravity=3.7)])
+def test_one_state_on_floats_matches_the_lagrangian(arm, states):
+    for q, qd, qdd in zip(*states):
+        rows = state_torque_terms(arm, q.tolist(), qd.tolist(), qdd.tolist())
+        expected = reference_terms(arm, q, qd, qdd)
+        assert len(rows) == len(TERM_NAMES) + 1
+        for name, row in zip(TERM_NAMES, rows):
+            np.testing.assert_allclose(row, expected[name], rtol=0, atol=ATOL, err_msg=name)
+        np.testing.assert_allclose(rows[-1], lagrangian.torques(arm, q, qd, qdd), rtol=0,
+                                   atol=ATOL)
 
 
 def test_matrices_and_vectors_match_the_lagrangian(arm3, states):

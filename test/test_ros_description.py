@@ -22,7 +22,7 @@ from robot_kinematics.core.trajectory import move_duration
 from robot_kinematics.core.urdf import three_link_urdf
 from robot_kinematics.ros import client as ros_client
 from robot_kinematics.ros.conversions import nanoseconds, profile_terms, seconds_from_time
-from robot_kinematics.ros.qos import LATCHED, STREAM
+from robot_kinematics.ros.qos import LATCHED, STREAM, VOLATILE
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, String
 from test_ros_pipeline import every_trajectory, point, prime, publish, trajectory
@@ -184,3 +184,23 @@ def test_the_fastest_move_runs_at_the_torque_limited_speed_and_says_so(client_no
         ros_client.wait_until(client_node, lambda: speeds[-1] == 0.5, TIMEOUT,
                               'the set speed again')
         client_node.destroy_subscription(subscription)
+
+
+def test_a_plain_volatile_publisher_of_the_description_is_followed_too(client_node, trajectories):
+    arm = replace(PAPER, lengths=(0.05, 0.42, 0.38))
+    publisher = client_node.create_publisher(String, 'robot_description', VOLATILE)
+    try:
+        ros_client.wait_until(client_node, lambda: publisher.get_subscription_count() >= 2,
+                              TIMEOUT, 'the description followers')
+        publisher.publish(String(data=three_link_urdf(arm)))
+        ros_client.wait_until(client_node, lambda: on_the_line(arm, trajectories[-1]), TIMEOUT,
+                              'the trajectory of the published arm')
+    finally:
+        client_node.destroy_publisher(publisher)
+        # description_node's own latched description is the current one again.
+        ros_client.set_parameters_atomically(client_node, 'description_node',
+                                             {'lengths': list(arm.lengths)}, TIMEOUT)
+        ros_client.set_parameters_atomically(client_node, 'description_node',
+                                             {'lengths': list(PAPER.lengths)}, TIMEOUT)
+        ros_client.wait_until(client_node, lambda: on_the_line(PAPER, trajectories[-1]),
+                              TIMEOUT, "the paper's trajectory again")

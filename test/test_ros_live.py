@@ -20,7 +20,7 @@ import pytest
 from rclpy.qos import QoSProfile
 from robot_kinematics.core.dynamics import gravity_torque, joint_torque_terms
 from robot_kinematics.core.models import ThreeLinkArm
-from robot_kinematics.ros import client as ros_client, processes
+from robot_kinematics.ros import client as ros_client, conversions, processes
 from robot_kinematics.ros.conversions import nanoseconds, time_from_nanoseconds
 from robot_kinematics.ros.qos import STREAM, VOLATILE
 from robot_kinematics_msgs.msg import JointTorques
@@ -244,3 +244,15 @@ def test_gaps_nan_missing_joints_and_repeats_reset_or_drop_with_a_warning(
         estimate = np.array(torques[stamp].actuator_inertia) / np.array(ARM.actuator_inertias)
         assert (np.abs(estimate - qdd) <= bound + 1e-12).all(), stamp
     assert node.poll() is None
+
+
+@pytest.mark.parametrize('names, words', [
+    ([*ARM.joint_names, 'x' * 300], 'a joint of 300 characters, more than max_name_length (256)'),
+    ([f'j{k}' for k in range(300)], 'names 300 joints, more than max_state_joints (256)'),
+    (list(ARM.joint_names[:2]), "missing ['three_link_joint_3']"),
+])
+def test_state_sizes_are_bounded_before_the_names_are_searched(names, words):
+    message = JointState(name=names, position=[0.0] * len(names))
+    with pytest.raises(ValueError) as error:
+        conversions.state_arrays(message, ARM.joint_names, 256, 256, {})
+    assert words in str(error.value)

@@ -151,10 +151,11 @@ def state_torque_terms(arm: ThreeLinkArm, q, qd, qdd) -> tuple[tuple[float, ...]
 
     The same formulas as :func:`joint_torque_terms` without array overhead,
     for one state at a time (a live robot's): ``q, qd, qdd`` are three finite
-    floats each (rad, rad/s, rad/s^2). Returns six ``(joint 1, 2, 3)`` tuples in
-    the order of :data:`TERM_NAMES`, N m.
+    floats each (rad, rad/s, rad/s^2). Returns seven ``(joint 1, 2, 3)`` tuples,
+    N m: the terms in the order of :data:`TERM_NAMES`, then their total.
     """
-    return _term_rows(_coefficients(arm, q, SCALAR), arm.actuator_inertias, qd, qdd)
+    rows = _term_rows(_coefficients(arm, q, SCALAR), arm.actuator_inertias, qd, qdd)
+    return rows + (tuple(map(sum, zip(*rows))),)
 
 
 def _term_rows(D: dict, actuator_inertias, qd, qdd) -> tuple:

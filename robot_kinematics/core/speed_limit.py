@@ -27,7 +27,7 @@ import numpy.typing as npt
 
 from robot_kinematics.core.dynamics import joint_torque_terms
 from robot_kinematics.core.models import ThreeLinkArm
-from robot_kinematics.core.trajectory import move_duration, straight_line
+from robot_kinematics.core.trajectory import MAX_SAMPLES, move_duration, straight_line
 from robot_kinematics.core.validation import finite_array
 
 REFERENCE_SPEED = 1.0
@@ -80,7 +80,8 @@ def max_peak_speed(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
     profile, elbow : str
         As for :func:`~robot_kinematics.core.trajectory.straight_line`.
     samples : int
-        Steps of normalised time checked (the move has ``samples + 1`` samples).
+        Steps of normalised time checked (the move has ``samples + 1`` samples),
+        fewer than :data:`~robot_kinematics.core.trajectory.MAX_SAMPLES`.
 
     Raises
     ------
@@ -92,8 +93,8 @@ def max_peak_speed(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
     limits = finite_array(torque_limits, 'torque_limits', (3,))
     if not (limits > 0.0).all():
         raise ValueError(f'torque_limits must be three torques > 0 N m, got {limits.tolist()}')
-    if not (isinstance(samples, (int, np.integer)) and 2 <= samples < 10_000_000):
-        raise ValueError(f'samples must be an integer in [2, 10000000), got {samples}')
+    if not (isinstance(samples, (int, np.integer)) and 2 <= samples < MAX_SAMPLES):
+        raise ValueError(f'samples must be an integer in [2, {MAX_SAMPLES}), got {samples}')
     duration = move_duration(start, end, REFERENCE_SPEED, profile)
     move = straight_line(arm, start, end, REFERENCE_SPEED, duration / samples, profile, elbow,
                          max_samples=samples + 1)

@@ -194,30 +194,26 @@ def _visuals(element, link: _Link) -> None:
     for end in link.segment_ends:
         length = max(abs(e - c) for e, c in zip(end, corner))
         if length > 0.0:
-            along_x = end[0] != corner[0]
             middle = tuple((e + c) / 2 for e, c in zip(end, corner))
-            rpy = (0.0, math.pi / 2, 0.0) if along_x else (0.0, 0.0, 0.0)
-            visual = ElementTree.SubElement(element, 'visual')
-            ElementTree.SubElement(visual, 'origin', xyz=_numbers(middle), rpy=_numbers(rpy))
-            geometry = ElementTree.SubElement(visual, 'geometry')
-            ElementTree.SubElement(geometry, 'cylinder', radius=_number(VISUAL_RADIUS),
-                                   length=_number(length))
-            ElementTree.SubElement(visual, 'material', name='link_grey')
+            along_x = end[0] != corner[0]
+            _visual(element, middle, 'cylinder', radius=_number(VISUAL_RADIUS),
+                    length=_number(length), rpy=(0.0, math.pi / 2, 0.0) if along_x else None)
         corner = end
     if link.mass:
-        visual = ElementTree.SubElement(element, 'visual')
-        ElementTree.SubElement(visual, 'origin', xyz=_numbers(link.mass_xyz), rpy='0.0 0.0 0.0')
-        geometry = ElementTree.SubElement(visual, 'geometry')
-        ElementTree.SubElement(geometry, 'sphere', radius=_number(2 * VISUAL_RADIUS))
-        ElementTree.SubElement(visual, 'material', name='link_grey')
+        _visual(element, link.mass_xyz, 'sphere', radius=_number(2 * VISUAL_RADIUS))
     if link.name == 'base_link':
-        visual = ElementTree.SubElement(element, 'visual')
-        ElementTree.SubElement(visual, 'origin', xyz=_numbers((0.0, 0.0, -VISUAL_RADIUS)),
-                               rpy='0.0 0.0 0.0')
-        geometry = ElementTree.SubElement(visual, 'geometry')
-        side = _number(6 * VISUAL_RADIUS)
-        ElementTree.SubElement(geometry, 'box', size=f'{side} {side} {_number(2 * VISUAL_RADIUS)}')
-        ElementTree.SubElement(visual, 'material', name='link_grey')
+        side, height = _number(6 * VISUAL_RADIUS), _number(2 * VISUAL_RADIUS)
+        _visual(element, (0.0, 0.0, -VISUAL_RADIUS), 'box', size=f'{side} {side} {height}')
+
+
+def _visual(element, xyz, shape: str, rpy=None, **size) -> None:
+    """Add one grey ``<visual>`` of ``shape`` (cylinder, sphere, box) at ``xyz``, m."""
+    visual = ElementTree.SubElement(element, 'visual')
+    ElementTree.SubElement(visual, 'origin', xyz=_numbers(xyz),
+                           rpy=_numbers(rpy or (0.0, 0.0, 0.0)))
+    geometry = ElementTree.SubElement(visual, 'geometry')
+    ElementTree.SubElement(geometry, shape, **size)
+    ElementTree.SubElement(visual, 'material', name='link_grey')
 
 
 def three_link_from_urdf(text: str, max_length: int = MAX_DESCRIPTION_LENGTH) -> ThreeLinkArm:

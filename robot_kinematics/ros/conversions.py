@@ -191,7 +191,8 @@ def trajectory_arrays(trajectory: JointTrajectory, joint_names, max_points: int)
     return time, q, qd, qdd, derived
 
 
-def state_arrays(state: JointState, joint_names, max_joints: int, order_cache: dict):
+def state_arrays(state: JointState, joint_names, max_joints: int, max_name_length: int,
+                 order_cache: dict):
     """
     Read ``(q, qd)`` of ``joint_names`` from a JointState as lists, in that order.
 
@@ -203,8 +204,9 @@ def state_arrays(state: JointState, joint_names, max_joints: int, order_cache: d
     Raises
     ------
     ValueError
-        For more than ``max_joints`` names, missing or repeated joints of the
-        arm, or position and velocity arrays that do not match the names.
+        For more than ``max_joints`` names or one longer than
+        ``max_name_length``, missing or repeated joints of the arm, or position
+        and velocity arrays that do not match the names.
 
     """
     names = state.name
@@ -214,6 +216,10 @@ def state_arrays(state: JointState, joint_names, max_joints: int, order_cache: d
     key = tuple(names)
     order = order_cache.get(key)
     if order is None:
+        longest = max(map(len, names), default=0)
+        if longest > max_name_length:
+            raise ValueError(f'the state names a joint of {longest} characters, more than '
+                             f'max_name_length ({max_name_length})')
         missing = [name for name in joint_names if name not in names]
         repeated = sorted({name for name in joint_names if names.count(name) > 1})
         if missing or repeated:

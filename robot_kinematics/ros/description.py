@@ -5,8 +5,8 @@ Following the 3-link arm's ``robot_description``, the one source of its model.
 
 ``trajectory_node`` and ``dynamics_node`` both read the arm's lengths, point
 masses, rotor inertias, gravity and joint names from the ``robot_description``
-topic (``std_msgs/String``, reliable and transient local, as
-``robot_state_publisher`` and ``description_node`` publish it). Until a
+topic (``std_msgs/String``; from transient-local publishers, as
+``robot_state_publisher`` and ``description_node`` are, and volatile ones alike). Until a
 description arrives they use the paper's arm; a description that is not the
 paper's structure is refused with a warning naming what differs, and the node
 keeps the arm it has. A description longer than
@@ -17,7 +17,7 @@ is parsed.
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.urdf import three_link_from_urdf
 from robot_kinematics.core.validation import shorten
-from robot_kinematics.ros.qos import LATCHED, QUIET_SUBSCRIPTION
+from robot_kinematics.ros.qos import LATCHED, QUIET_SUBSCRIPTION, VOLATILE
 from std_msgs.msg import String
 
 TOPIC = 'robot_description'
@@ -25,9 +25,12 @@ TOPIC = 'robot_description'
 
 def follow(node, use) -> None:
     """Call ``use(arm)`` with the 3-link arm of each new ``robot_description`` that differs."""
-    state = {'arm': ThreeLinkArm()}
+    state = {'arm': ThreeLinkArm(), 'text': None}
 
     def on_description(message: String) -> None:
+        if message.data == state['text']:
+            return  # the same publication through the other subscription
+        state['text'] = message.data
         try:
             arm = three_link_from_urdf(message.data)
         except ValueError as error:
@@ -45,5 +48,8 @@ def follow(node, use) -> None:
                 f'm/s^2, joints {list(arm.joint_names)}')
             use(arm)
 
-    node.create_subscription(String, TOPIC, on_description, LATCHED,
-                             event_callbacks=QUIET_SUBSCRIPTION)
+    # Transient local for robot_state_publisher's latched description, volatile for a plain
+    # publisher (ros2 topic pub): the same two as dynamics_node's trajectory input.
+    for qos in (LATCHED, VOLATILE):
+        node.create_subscription(String, TOPIC, on_description, qos,
+                                 event_callbacks=QUIET_SUBSCRIPTION)

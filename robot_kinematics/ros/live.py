@@ -94,7 +94,7 @@ class LiveBreakdown:
             if stamp <= 0:
                 raise ValueError('a state needs a header.stamp > 0')
             q, qd = conversions.state_arrays(state, arm.joint_names, model['max_state_joints'],
-                                             self._orders)
+                                             model['max_name_length'], self._orders)
         except ValueError as error:
             self._estimator.reset()
             self._warn('input', f'{error}: filter reset')
@@ -112,11 +112,11 @@ class LiveBreakdown:
         ready = estimate.qdd is not None
         rows = state_torque_terms(arm, q, estimate.qd if ready else ZERO,
                                   estimate.qdd if ready else ZERO)
+        *rows, total = rows
         self._gravity_publisher.publish(conversions.joint_state(state.header, names, q,
                                                                 rows[-1]))
         if not ready:
             return
-        total = tuple(map(sum, zip(*rows)))
         if not all(map(math.isfinite, total)):
             self._warn('overflow', 'the torques overflow: filter reset')
             self._estimator.reset()

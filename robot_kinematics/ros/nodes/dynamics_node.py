@@ -92,9 +92,9 @@ class DynamicsNode(Node):
 
     def __init__(self, **kwargs):
         super().__init__('dynamics_node', **kwargs)
-        self._described = PAPER
+        self._model = {'arm': PAPER}  # the described arm, until robot_description brings one
         self._model = parameters.manage(self, PARAMETERS,
-                                        lambda values: build_model(values, self._described),
+                                        lambda values: build_model(values, self._model['arm']),
                                         self._use)
         self._state_publisher = self.create_publisher(JointState, 'joint_states', STREAM,
                                                       event_callbacks=QUIET)
@@ -132,8 +132,7 @@ class DynamicsNode(Node):
 
     def _use_arm(self, arm: ThreeLinkArm) -> None:
         """Take a new described arm and recompute the last trajectory's torques with it."""
-        renamed = arm.joint_names != self._described.joint_names
-        self._described = arm
+        renamed = arm.joint_names != self._model['arm'].joint_names
         self._model = build_model(parameters.current_values(self, PARAMETERS), arm)
         self._live.configure(self._model)
         if self._last_move is not None and renamed:
