@@ -216,11 +216,15 @@ def test_gaps_nan_missing_joints_and_repeats_reset_or_drop_with_a_warning(
     broken = [state(stamps[30] + 1, q[30] * np.nan, qd[30]),  # NaN: reset
               JointState(name=['elbow'], position=[0.1])]      # missing joints: reset
     broken[1].header.stamp = time_from_nanoseconds(int(stamps[40]) + 1)
-    messages = messages[:31] + [broken[0]] + messages[31:41] + [broken[1]] + messages[41:]
+    long_frame = state(stamps[40] + 2, q[40], qd[40])                # an unbounded frame id
+    long_frame.header.frame_id = 'f' * 1000
+    messages = (messages[:31] + [broken[0]] + messages[31:41] + [broken[1], long_frame]
+                + messages[41:])
     messages.insert(52, messages[51])                          # a repeat: dropped
     send(client_node, messages, outputs, int(stamps[-1]), '/resets/joint_states')
     log = node.log_path.read_text()
-    for words in ('a gap of 0.5', 'non-finite', 'lacks joints of this arm', 'repeated stamp'):
+    for words in ('a gap of 0.5', 'non-finite', 'lacks joints of this arm', 'repeated stamp',
+                  'frame_id has 1000 characters, more than max_name_length (256)'):
         assert words in log, words
     # After each reset the output is back within the bound once the window refills.
     cuts = {int(stamps[31]), int(stamps[41]), int(stamps[60])}

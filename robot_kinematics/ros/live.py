@@ -85,11 +85,24 @@ class LiveBreakdown:
             self._node.get_logger().warning(f'joint_states: {shorten(text, 300)}')
 
     def _on_state(self, state: JointState) -> None:
+        try:
+            self._take(state)
+        except Exception as error:  # a subscription callback must not end the node
+            self._estimator.reset()
+            self._warn('failure', f'failed on a state: {repr(error)}: filter reset')
+
+    def _take(self, state: JointState) -> None:
         stamp = conversions.nanoseconds(state.header.stamp)
         if stamp in self._own:
             return
         model = self._model
         arm = model['arm']
+        if len(state.header.frame_id) > model['max_name_length']:
+            self._estimator.reset()
+            self._warn('frame', f'a state whose frame_id has {len(state.header.frame_id)} '
+                                f'characters, more than max_name_length '
+                                f'({model["max_name_length"]}): filter reset')
+            return
         try:
             if stamp <= 0:
                 raise ValueError('a state needs a header.stamp > 0')
@@ -113,8 +126,8 @@ class LiveBreakdown:
         rows = state_torque_terms(arm, q, estimate.qd if ready else ZERO,
                                   estimate.qdd if ready else ZERO)
         *rows, total = rows
-        self._gravity_publisher.publish(conversions.joint_state(state.header, names, q,
-                                                                rows[-1]))
+        gravity = rows[-1]
+        self._gravity_publisher.publish(conversions.joint_state(state.header, names, q, gravity))
         if not ready:
             return
         if not all(map(math.isfinite, total)):
