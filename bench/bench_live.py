@@ -8,7 +8,8 @@ given, stamped at the send time) at a fixed rate; a receiver process takes
 ``live/joint_torques`` and notes when each arrives; ``dynamics_node`` runs in
 a third. For each rate: the share of states answered, and the latency from
 a state's stamp to the receipt of its breakdown (p50, p99; both DDS hops and
-the node's work), on the one system clock. All on a private domain with
+the node's work), on the one system clock, and the node's CPU time per
+state sent (user + system, from ``/proc``). All on a private domain with
 localhost discovery.
 """
 
@@ -24,7 +25,7 @@ import numpy as np
 from robot_kinematics.ros import processes
 
 RATES_HZ = (500, 1000, 2000, 3000)
-SECONDS_PER_RATE = 5.0
+SECONDS_PER_RATE = 10.0
 TARGET = (1000, 5.0)
 """At least this rate (Hz) sustained with a p99 under this latency (ms)."""
 
@@ -37,7 +38,7 @@ def main():
     os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')})
     node = processes.start_node('dynamics_node', env=env)
     try:
-        results = [measure(env, rate) for rate in RATES_HZ]
+        results = [measure(env, rate, node.pid) for rate in RATES_HZ]
     finally:
         processes.stop(node)
     kept = [r for r in results if r['answered'] >= 0.99 and r['p99_ms'] < TARGET[1]]
@@ -46,14 +47,23 @@ def main():
           f'{TARGET[1]:g} ms): {best} Hz (target >= {TARGET[0]} Hz)')
 
 
-def measure(env: dict, rate: int) -> dict:
+def cpu_seconds(pid: int) -> float:
+    """User plus system CPU time a process has used so far, s (Linux ``/proc``)."""
+    with open(f'/proc/{pid}/stat') as stat:
+        fields = stat.read().rsplit(')', 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
+
+
+def measure(env: dict, rate: int, node_pid: int) -> dict:
     receiver = subprocess.Popen([sys.executable, __file__, 'receive'], env=env,
                                 stdout=subprocess.PIPE, text=True, start_new_session=True)
     try:
         assert receiver.stdout.readline().strip() == 'ready'
+        cpu_before = cpu_seconds(node_pid)
         sender = subprocess.run([sys.executable, __file__, 'send', str(rate)], env=env,
                                 capture_output=True, text=True, timeout=120, check=True)
         sent = json.loads(sender.stdout)
+        cpu_per_state = (cpu_seconds(node_pid) - cpu_before) / len(sent['stamps'])
         time.sleep(0.5)  # the last answers on their way
         os.killpg(receiver.pid, signal.SIGTERM)
         received = dict(json.loads(receiver.communicate(timeout=60)[0] or '[]'))
@@ -64,13 +74,15 @@ def measure(env: dict, rate: int) -> dict:
     p50, p99 = np.percentile(latencies, [50, 99]) if len(latencies) else (np.inf, np.inf)
     share = len(latencies) / len(sent['stamps'])
     print(f'live path at {rate} Hz ({sent["rate"]:,.0f} Hz sent, {len(sent["stamps"])} states): '
-          f'{share:.1%} answered, latency p50 {p50:.2f} ms, p99 {p99:.2f} ms')
+          f'{share:.1%} answered, latency p50 {p50:.2f} ms, p99 {p99:.2f} ms; node CPU '
+          f'{cpu_per_state * 1e6:.0f} us a state')
     return {'rate': rate, 'answered': share, 'p50_ms': p50, 'p99_ms': p99}
 
 
 def receive() -> None:
     """Note each breakdown's stamp and arrival (ns) until SIGTERM; print them as JSON."""
     import rclpy
+    from rclpy.experimental import EventsExecutor
     from rclpy.qos import QoSProfile
     from robot_kinematics.ros import client as ros_client
     from robot_kinematics.ros.conversions import nanoseconds
@@ -87,7 +99,10 @@ def receive() -> None:
     print('ready', flush=True)
     stop = []
     signal.signal(signal.SIGTERM, lambda *_: stop.append(True))
-    executor = ros_client.executor_for(node)
+    # The node's own executor: the lighter the receiver, the less it competes with the node
+    # for this machine's two cores.
+    executor = EventsExecutor()
+    executor.add_node(node)
     while not stop:
         executor.spin_once(timeout_sec=0.05)
     print(json.dumps(arrivals), flush=True)

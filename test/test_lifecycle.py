@@ -109,8 +109,10 @@ def test_a_second_node_of_the_same_name_is_warned_about(client_node, ros_domain,
             log.close()
 
 
-def test_sigterm_during_a_long_burst_stops_within_a_second(client_node, ros_domain, tmp_path):
-    """100,000 points published at once (playback_rate 0): SIGTERM ends it, without an error."""
+@pytest.mark.parametrize('stop_signal', [signal.SIGTERM, signal.SIGINT])
+def test_a_signal_during_a_long_burst_stops_it_within_a_second(client_node, ros_domain,
+                                                               tmp_path, stop_signal):
+    """100,000 points published at once (playback_rate 0): SIGTERM or Ctrl-C ends it cleanly."""
     from robot_kinematics.ros.conversions import duration_from_seconds
     from robot_kinematics.ros.qos import VOLATILE
     from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
@@ -132,7 +134,7 @@ def test_sigterm_during_a_long_burst_stops_within_a_second(client_node, ros_doma
             for k in range(100_000)]))
         ros_client.wait_until(client_node, lambda: 'publishing the torques of a 100000-point'
                               in log_path.read_text(), 60.0, 'the burst to start')
-        node.send_signal(signal.SIGTERM)
+        node.send_signal(stop_signal)
         sent = time.monotonic()
         status = node.wait(timeout=10.0)
         stopped_after = time.monotonic() - sent

@@ -89,7 +89,8 @@ class LiveBreakdown:
             self._take(state)
         except Exception as error:  # a subscription callback must not end the node
             self._estimator.reset()
-            self._warn('failure', f'failed on a state: {repr(error)}: filter reset')
+            if self._node.context.ok():  # else a signal shut the node down mid-publish
+                self._warn('failure', f'failed on a state: {repr(error)}: filter reset')
 
     def _take(self, state: JointState) -> None:
         stamp = conversions.nanoseconds(state.header.stamp)

@@ -38,9 +38,10 @@ responses and keep-last 100 lost 2-7 in 7,000-13,000; keep-all lost none of 14,1
 QUIET = PublisherEventCallbacks(use_default_callbacks=False)
 """Event callbacks for the dynamics node's publishers: none. rclpy otherwise gives every
 publisher two default handlers (incompatible QoS and type warnings, which the subscriber's
-side logs as well), and each handler is one more entity in every executor wait: with 13
-publishers they were two thirds of the node's time per joint state at 1 kHz."""
+side logs as well), each one more entity for the executor: under rclpy's wait-set executor
+the 13 publishers' handlers were two thirds of the node's time per joint state at 1 kHz."""
 
 QUIET_SUBSCRIPTION = SubscriptionEventCallbacks(use_default_callbacks=False)
 """The same for the dynamics node's subscriptions: a publisher whose QoS does not match still
-logs the warning on its own side. 590 instead of 690 us of CPU a joint state at 1 kHz."""
+logs the warning on its own side (590 instead of 690 us of CPU a joint state at 1 kHz under
+the wait-set executor)."""

@@ -1,42 +1,69 @@
 # Copyright 2026 The robot_kinematics authors
 # SPDX-License-Identifier: Apache-2.0
 """
-Run nodes until Ctrl-C or SIGTERM, the ros2/demos (jazzy) way, for every executable.
+Run nodes until Ctrl-C or SIGTERM, one way for every executable.
 
 One documented behaviour for all nodes: bad start-up input (an unreadable
 params file, a parameter of the wrong type, out of range or not fitting the
 others) prints one line naming it and exits with status 1; SIGINT or SIGTERM
-at any moment exits 0 without a traceback (before rclpy is up, SIGTERM ends
-the process as the signal does by default).
+at any moment exits 0 without a traceback, within :data:`SIGNAL_CHECK_PERIOD`
+(before rclpy is up, SIGTERM ends the process as the signal does by default).
+
+The nodes spin in rclpy's C++ ``EventsExecutor`` (``rclpy.experimental``,
+jazzy): it dispatches each ready entity from its own callback instead of
+rebuilding a wait set of every entity on each wake, which took the dynamics
+node's CPU per ``joint_states`` message at 1 kHz from about 760 to 430 us
+(README, Benchmarks).
 """
 
 import ctypes
 import gc
+import inspect
 import signal
 import sys
 
 import rclpy
 from rclpy.clock import Clock, ClockType
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import ExternalShutdownException
+from rclpy.experimental import EventsExecutor
 from robot_kinematics.core.validation import shorten
 
 ERROR_LENGTH = 300
 """Characters of an error that a start-up failure prints."""
 
+SIGNAL_CHECK_PERIOD = 0.1
+"""Longest time, s, between two looks for a signal while the executor waits."""
+
 
 def run(*node_classes, args=None, program: str = 'robot-kinematics') -> int:
     """Initialise rclpy with ``args``, spin one node of each class together, shut down cleanly."""
     nodes, status, initialised = [], 0, False
+    spinning = []
+
+    def interrupt(number, frame):
+        # rclpy's own handler, which runs first, has shut the context down: a spinning
+        # executor returns by itself, while a KeyboardInterrupt would end the callback it
+        # runs as a logged failure.
+        if not spinning:
+            raise KeyboardInterrupt
+
     try:
-        signal.signal(signal.SIGINT, signal.default_int_handler)
+        signal.signal(signal.SIGINT, interrupt)
         rclpy.init(args=args)
         initialised = True
         for node_class in node_classes:
             nodes.append(node_class())
-        executor = SingleThreadedExecutor()
+        executor = EventsExecutor()
         for node in nodes:
             executor.add_node(node)
-        executor.spin()
+        # What start-up made (modules, types, the nodes: 38,000 objects) lives as long as the
+        # process; frozen, a full collection skips it (22 ms a pass instead of 0.01).
+        gc.freeze()
+        # Python runs signal handlers only between two slices: the executor's C++ loop
+        # holds no GIL and never returns for a signal on its own.
+        spinning.append(True)
+        while rclpy.ok():
+            executor.spin_once(timeout_sec=SIGNAL_CHECK_PERIOD)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except Exception as error:  # a start-up failure, unless a signal shut the context down
@@ -94,3 +121,19 @@ def release_memory() -> None:
         ctypes.CDLL('libc.so.6').malloc_trim(0)
     except (OSError, AttributeError):
         pass
+
+
+def with_message_info(callback):
+    """
+    Wrap ``callback(message, info)`` as a subscription callback that any rclpy executor calls.
+
+    rclpy asks for the message info when a callback takes two arguments; the
+    SingleThreadedExecutor then passes message and info, while jazzy's
+    EventsExecutor (rclpy 7.1) passes the one tuple ``(message, info)``.
+    """
+    def deliver(*arguments):
+        message, info = arguments if len(arguments) == 2 else arguments[0]
+        callback(message, info)
+
+    deliver.__signature__ = inspect.signature(callback)
+    return deliver

@@ -118,8 +118,9 @@ class DynamicsNode(Node):
         # transient-local publisher's) is taken once, by its publication's identity.
         self._seen = deque(maxlen=32)
         self._trajectory_subscriptions = [
-            self.create_subscription(JointTrajectory, 'joint_trajectory', self._on_trajectory,
-                                     qos, event_callbacks=events)
+            self.create_subscription(JointTrajectory, 'joint_trajectory',
+                                     runner.with_message_info(self._on_trajectory), qos,
+                                     event_callbacks=events)
             for qos, events in ((LATCHED, QUIET_SUBSCRIPTION), (VOLATILE, QUIET_SUBSCRIPTION))]
         self._live = LiveBreakdown(self, self._model)
         description.follow(self, self._use_arm)
@@ -211,6 +212,16 @@ class DynamicsNode(Node):
         self._play()  # what is due already goes out now, even while a simulated clock stands
 
     def _play(self) -> None:
+        try:
+            self._advance()
+        except Exception as error:  # a timer callback must not end the node
+            self._timer.cancel()
+            self._playback = None
+            if self.context.ok():  # else a signal shut the node down mid-publish
+                self.get_logger().error(f'playback failed: {shorten(repr(error), 500)}')
+
+    def _advance(self) -> None:
+        """Publish every point that is due, then re-time the timer for the next one."""
         playback = self._playback
         if playback is None:
             self._timer.cancel()
