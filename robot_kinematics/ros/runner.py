@@ -13,7 +13,8 @@ The nodes spin in rclpy's C++ ``EventsExecutor`` (``rclpy.experimental``,
 jazzy): it dispatches each ready entity from its own callback instead of
 rebuilding a wait set of every entity on each wake, which took the dynamics
 node's CPU per ``joint_states`` message at 1 kHz from about 760 to 430 us
-(README, Benchmarks).
+(README, Benchmarks). An older jazzy rclpy without it gets the
+``SingleThreadedExecutor``, with the same behaviour, slower.
 """
 
 import ctypes
@@ -25,7 +26,10 @@ import sys
 import rclpy
 from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException
-from rclpy.experimental import EventsExecutor
+try:
+    from rclpy.experimental import EventsExecutor as Executor
+except ImportError:  # jazzy's rclpy before 7.1.4 (April 2025) has only the wait-set executors
+    from rclpy.executors import SingleThreadedExecutor as Executor
 from robot_kinematics.core.validation import shorten
 
 ERROR_LENGTH = 300
@@ -53,7 +57,7 @@ def run(*node_classes, args=None, program: str = 'robot-kinematics') -> int:
         initialised = True
         for node_class in node_classes:
             nodes.append(node_class())
-        executor = EventsExecutor()
+        executor = Executor()
         for node in nodes:
             executor.add_node(node)
         # What start-up made (modules, types, the nodes: 38,000 objects) lives as long as the
