@@ -6,7 +6,9 @@ Benchmarks of the nodes over Fast DDS on loopback: ``make bench``.
 1. ``solve_ik`` round trips from one client, one call at a time: p50 and p99
    latency and the sustained call rate, beside the same figures of an empty
    ``std_srvs/Trigger`` service with the same QoS and runner
-   (``bench/empty_service.py``), the floor any rclpy service costs here.
+   (``bench/empty_service.py``), the floor any rclpy service costs here, and
+   of ``solve_ik`` answering a pose in another frame (the SolveIK types
+   with no work).
 2. End to end: a 1,000-point trajectory published to ``dynamics_node``
    (``playback_rate`` 0: every point at once) until its last ``joint_torques``
    message is received, and until its ``joint_torque_profile``.
@@ -73,12 +75,18 @@ def service_latency(node):
     from std_srvs.srv import Trigger
     request = ros_client.solve_ik_request([0.5185019, 0.1632274, 0.3413613],
                                           [-0.6095402, 0.6151917, 0.1710101, 0.4698463])
+    # The same message types with no work: a pose in another frame is answered after one
+    # string comparison, with an empty list of solutions.
+    elsewhere = ros_client.solve_ik_request([0.5185019, 0.1632274, 0.3413613],
+                                            [-0.6095402, 0.6151917, 0.1710101, 0.4698463])
+    elsewhere.pose.header.frame_id = 'elsewhere'
     solve = ros_client.solve_ik_client(node)
     empty = node.create_client(Trigger, 'empty', qos_profile=SERVICE)
-    # Alternate the two, so that both see the same state of the machine.
-    runs = {'solve_ik': [], 'empty': []}
+    # Alternate them, so that all see the same state of the machine.
+    runs = {'solve_ik': [], 'no work': [], 'empty': []}
     for _ in range(2):
         runs['solve_ik'].append(time_calls(node, solve, request))
+        runs['no work'].append(time_calls(node, solve, elsewhere))
         runs['empty'].append(time_calls(node, empty, Trigger.Request()))
     figures = {}
     for name, results in runs.items():
@@ -86,11 +94,15 @@ def service_latency(node):
         p50, p99 = np.percentile(latencies, [50, 99]) * 1e3
         figures[name] = (p50, p99, np.mean([r[1] for r in results]))
     (p50, p99, rate), (floor50, floor99, floor_rate) = figures['solve_ik'], figures['empty']
+    idle50, _, idle_rate = figures['no work']
     print(f'solve_ik round trip over {2 * CALLS} calls: p50 {p50:.3f} ms, p99 {p99:.3f} ms; '
           f'empty service: p50 {floor50:.3f} ms, p99 {floor99:.3f} ms; '
           f'ratio {p50 / floor50:.2f}x (target <= 1.5x)')
     print(f'sustained, one call at a time: solve_ik {rate:,.0f} calls/s, empty service '
           f'{floor_rate:,.0f} calls/s; ratio {rate / floor_rate:.2f} (target >= 0.67)')
+    print(f'solve_ik with no work (a pose in another frame: the SolveIK types alone): p50 '
+          f'{idle50:.3f} ms, {idle50 / floor50:.2f}x the empty service; {idle_rate:,.0f} calls/s, '
+          f'{idle_rate / floor_rate:.2f} of its rate')
 
 
 def end_to_end(node):
