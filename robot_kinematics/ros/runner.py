@@ -6,8 +6,9 @@ Run nodes until Ctrl-C or SIGTERM, one way for every executable.
 One documented behaviour for all nodes: bad start-up input (an unreadable
 params file, a parameter of the wrong type, out of range or not fitting the
 others) prints one line naming it and exits with status 1; SIGINT or SIGTERM
-at any moment exits 0 without a traceback, within :data:`SIGNAL_CHECK_PERIOD`
-(before rclpy is up, SIGTERM ends the process as the signal does by default).
+at any moment exits 0 without a traceback; a spinning node looks for it every
+:data:`SIGNAL_CHECK_PERIOD` (before rclpy is up, SIGTERM ends the process as
+the signal does by default).
 
 The nodes spin in rclpy's C++ ``EventsExecutor`` (``rclpy.experimental``,
 jazzy): it dispatches each ready entity from its own callback instead of
