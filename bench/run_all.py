@@ -22,7 +22,7 @@ import numpy as np  # noqa: E402
 
 from robot_kinematics.core import (  # noqa: E402
     forward_kinematics, joint_torque_terms, move_duration, SixLinkArm, solve_ik, straight_line,
-    ThreeLinkArm)
+    TERM_NAMES, ThreeLinkArm)
 
 
 def best_time(function, repeats: int) -> float:
@@ -84,6 +84,14 @@ def main():
         seconds = best_time(lambda: joint_torque_terms(arm3, q, qd, qdd), 3 if n > 100_000 else 7)
         report(f'torque breakdown, N={n:.0e}', seconds, n, 'sample',
                'target >= 10,000,000 sample/s at 1e6')
+    # What a fresh result costs before any arithmetic: glibc maps an allocation this large
+    # anew each call, and the kernel faults in and zeroes every page of it on first write.
+    result = np.empty((len(TERM_NAMES), 3, n))
+    fresh = best_time(lambda: np.empty(result.shape).fill(1.0), 3)
+    reused = best_time(lambda: result.fill(1.0), 3)
+    print(f'  of which the fresh {result.nbytes / 1e6:.0f} MB result: '
+          f'{(fresh - reused) / n * 1e9:.1f} ns/sample to fault its pages in (one write pass: '
+          f'{fresh / n * 1e9:.1f} ns/sample into new memory, {reused / n * 1e9:.1f} into used)')
     start, end = (0.4, -0.25, 0.0), (0.4, 0.25, 0.5)
     period = move_duration(start, end, 0.5) / 10_000  # 1e4 intervals of the 0.5 m/s move
     seconds = best_time(lambda: straight_line(arm3, start, end, 0.5, period), 7)
