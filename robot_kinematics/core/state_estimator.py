@@ -36,6 +36,7 @@ import math
 import numpy as np
 
 NANOSECONDS = 1_000_000_000
+"""Nanoseconds in a second: stamps are integer ns."""
 
 EVENTS = ('non-finite', 'repeated', 'back', 'gap', 'velocities')
 """Kinds of events of :meth:`StateEstimator.update`."""

@@ -323,13 +323,7 @@ def _vector(element, tag: str, attribute: str) -> tuple[float, ...]:
 def _mass(link) -> float:
     inertial = link.find('inertial')
     mass = None if inertial is None else inertial.find('mass')
-    if mass is None:
-        return 0.0
-    try:
-        return float(mass.get('value', ''))
-    except ValueError:
-        raise ValueError(f'link {preview(link.get("name"))}: mass must be a number, got '
-                         f'{preview(mass.get("value"))}') from None
+    return 0.0 if mass is None else _value(mass, f'link {preview(link.get("name"))}: mass')
 
 
 def _inertia(inertial) -> tuple[float, ...]:

@@ -18,14 +18,13 @@ from robot_kinematics import report
 from robot_kinematics.core.dynamics import TERM_NAMES, TorqueTerms
 from robot_kinematics.core.ik6 import CONFIGURATIONS, IKStatus
 from robot_kinematics.core.rotations import pose_matrices
+from robot_kinematics.core.state_estimator import NANOSECONDS
 from robot_kinematics.core.trajectory import LineTrajectory
 from robot_kinematics.core.validation import preview
 from robot_kinematics_msgs.msg import JointTorqueProfile, JointTorques
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Header
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
-
-NANOSECONDS = 1_000_000_000
 
 LAST_STAMP_NS = (2 ** 31 - 1) * NANOSECONDS + NANOSECONDS - 1
 """The latest time a ``builtin_interfaces/Time`` holds (int32 seconds), ns."""
