@@ -125,9 +125,9 @@ def test_urdf_prints_the_generators_description_of_the_given_arm():
 
 @pytest.mark.parametrize('args, words', [
     (('six-link', '--lengths', '1', '2'), 'takes 5 numbers'),
-    (('three-link', '--lengths', '0', '0', '1'), 'l2 and l3 must be > 0'),
+    (('three-link', '--lengths', '0', '0', '1'), 'l2 must be from 1e-06 to 100 m'),
     (('six-link', '--masses', '1', '2', '3'), 'are for the three-link arm'),
-    (('three-link', '--gravity', 'nan'), 'gravity must be a finite number'),
+    (('three-link', '--gravity', 'nan'), 'gravity must be from 0 to 100 m/s^2'),
 ])
 def test_urdf_refuses_bad_flags_in_one_line(args, words):
     done = run('urdf', *args)

@@ -113,10 +113,26 @@ def test_mismatched_states_are_rejected(arm3):
         joint_torque_terms(arm3, np.zeros(3), [0, np.nan, 0], np.zeros(3))
 
 
-def test_bad_model_parameters_are_rejected():
-    with pytest.raises(ValueError, match='masses'):
-        ThreeLinkArm(masses=(1.0, -2.0, 3.0))
-    with pytest.raises(ValueError, match='l2 and l3'):
-        ThreeLinkArm(lengths=(0.0, 0.0, 0.3))
-    with pytest.raises(ValueError, match='3 distinct names'):
-        ThreeLinkArm(joint_names=('a', 'a', 'b'))
+@pytest.mark.parametrize('fields, match', [
+    ({'masses': (1.0, -2.0, 3.0)}, 'masses must be'),
+    ({'joint_names': ('a', 'a', 'b')}, '3 distinct names'),
+    ({'lengths': (0.0, 0.4, 1e308)}, 'lengths must be three numbers from 0 to 100 m'),
+    ({'lengths': (0.0, 1e-9, 0.3)}, 'l2 must be from'),
+    ({'masses': (20.0, 1e308, 7.5)}, 'masses must be'),
+    ({'actuator_inertias': (1.0, 1e200, 1.0)}, 'actuator_inertias must be'),
+    ({'gravity': 1e308}, 'gravity must be from 0 to 100'),
+])
+def test_bad_model_parameters_are_rejected(fields, match):
+    """Physical parameters have finite ranges, so nothing downstream can overflow (15.1)."""
+    with pytest.raises(ValueError, match=match):
+        ThreeLinkArm(**fields)
+
+
+def test_the_extreme_model_gives_finite_torques_at_bounded_states(rng):
+    from robot_kinematics.core import models
+    arm = ThreeLinkArm(lengths=(models.MAX_LENGTH,) * 3, masses=(models.MAX_MASS,) * 3,
+                       actuator_inertias=(models.MAX_INERTIA,) * 3, gravity=models.MAX_GRAVITY)
+    q = rng.uniform(-np.pi, np.pi, (100, 3))
+    rates = rng.uniform(-1e3, 1e3, (2, 100, 3))
+    terms = joint_torque_terms(arm, q, *rates)
+    assert np.isfinite(terms.total).all()

@@ -139,9 +139,11 @@ def test_out_of_reach_gets_the_nearest_stretch_and_its_error(arm6):
 
 
 @pytest.mark.parametrize('kwargs, message', [
-    ({'l2': 0.0}, 'l2 must be a finite length > 0'),
-    ({'le': -0.1}, 'le must be a finite length >= 0'),
-    ({'l1': np.nan}, 'l1 must be a finite length'),
+    ({'l2': 0.0}, 'l2 must be from 1e-06 to 100 m'),
+    ({'l2': 1e-10}, 'l2 must be from 1e-06'),  # issue 15.2: degenerate geometry
+    ({'l1': 1e154}, 'l1 must be from 0 to 100 m'),  # issue 15.1: nothing overflows
+    ({'le': -0.1}, 'le must be from 0 to 100 m'),
+    ({'l1': np.nan}, 'l1 must be from 0'),
     ({'joint_names': ('a',) * 6}, '6 distinct names'),
     ({'lower': (1.0,) * 6, 'upper': (0.0,) * 6}, 'lower <= upper'),
 ])
@@ -237,3 +239,28 @@ def test_single_pose_path_agrees_with_the_batch_path(rng, arm6):
             np.testing.assert_allclose(wrap_to_pi(alone.q - together.q[k]), 0.0, atol=1e-12)
             np.testing.assert_allclose(alone.position_error, together.position_error[k],
                                        rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize('theta3', [1e-4, 3e-5, 1e-6, -2e-5, -1e-7])
+def test_the_near_stretched_elbow_is_returned_exactly(arm6, theta3):
+    """Issue 15.13: double precision resolves theta3 near 0, so the generating elbow comes back."""
+    q = np.array([0.3, 0.4, theta3, -0.5, 0.6, 0.2])
+    solutions = solve_ik(arm6, forward_kinematics(arm6.chain, q))
+    # theta3 enters the pose through cos(theta3) ~ 1 - theta3^2 / 2, so it is resolved to
+    # about sqrt(eps) / |theta3| relative, and the solution reproduces the pose to rounding.
+    gap = angle_gap(solutions.q[solutions.valid], q).min()
+    assert gap < 1e-8 + 4e-16 / abs(theta3)
+    assert solutions.position_error[solutions.valid].min() < 1e-15
+
+
+def test_a_solution_that_misses_the_pose_is_never_valid():
+    """Issue 15.2: whatever path produced it, a valid solution reproduces the pose to tolerance."""
+    arm = SixLinkArm(l2=1e-6, l3=0.25)
+    q = np.random.default_rng(5).uniform(-np.pi, np.pi, (2000, 6))
+    poses = forward_kinematics(arm.chain, q)
+    poses[:, :3, 3] += np.random.default_rng(6).normal(0.0, 1e-3, (2000, 3))
+    for solutions in (solve_ik(arm, poses), *(solve_ik(arm, pose) for pose in poses[:50])):
+        valid = solutions.valid
+        assert (solutions.position_error[valid] <= 1e-9).all()
+        assert (solutions.orientation_error[valid] <= 1e-9).all()
+

@@ -149,6 +149,11 @@ PAPER_URDF = three_link_urdf()
     (PAPER_URDF.replace('<mass value="6.6" />', '<mass value="heavy" />'), 'mass must be'),
     (PAPER_URDF.replace('<mass value="6.6" />', '<mass value="-6.6" />'), 'masses must be'),
     ('<?xml version="1.0"?><!DOCTYPE r [<!ENTITY a "aaaa">]><robot name="x" />', 'DOCTYPE'),
+    (PAPER_URDF.replace('<drake:rotor_inertia value="2.004699" />',
+                        '<drake:rotor_inertia value="1" /><drake:gear_ratio value="1e200" />'),
+     'gear_ratio must be > 0 and at most 10000, got 1e+200'),  # issue 15.5: no OverflowError
+    (PAPER_URDF.replace('<mass value="6.6" />', '<mass value="1e308" />'), 'masses must be'),
+    (PAPER_URDF.replace('value="9.81"', 'value="1e308"'), 'gravity must be from 0 to 100'),
     ('<robot name="x"', 'not XML'),
     ('<sdf />', 'must be a <robot>'),
     ('<robot name="x">' + ' ' * 1_000_001 + '</robot>', 'at most 1000000 characters'),

@@ -186,6 +186,10 @@ def solve_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = True,
     reached = ((status == IKStatus.OUT_OF_REACH) & (position_error <= tolerance)
                & (orientation_error <= tolerance))
     status[reached] = IKStatus.ELBOW_SINGULAR
+    # Whatever path produced a solution, it is valid only if it reproduces the pose.
+    missed = (status < IKStatus.JOINT_LIMIT) & ((position_error > tolerance)
+                                                | (orientation_error > tolerance))
+    status[missed] = IKStatus.OUT_OF_REACH
     if arm.limited_joints:
         _fit_limits(arm, q, status, seed)
     return IKSolutions(q, status, position_error, orientation_error)

@@ -19,6 +19,23 @@ from robot_kinematics.core.validation import preview
 
 HALF_PI = math.pi / 2
 
+MAX_LENGTH = 100.0
+"""Longest accepted link length or height, m: beyond any manipulator, and it keeps every
+product of lengths, masses and gravity finite."""
+
+MIN_LINK_LENGTH = 1e-6
+"""Shortest accepted upper arm and forearm (``l2``, ``l3``), m: a shorter link is below what
+the IK's tolerance can tell from a point, so the geometry is degenerate."""
+
+MAX_MASS = 1e5
+"""Largest accepted mass of a link, kg."""
+
+MAX_INERTIA = 1e5
+"""Largest accepted rotor (actuator) inertia reflected to a joint, kg m^2."""
+
+MAX_GRAVITY = 100.0
+"""Largest accepted magnitude of gravity, m/s^2 (Jupiter's is 25)."""
+
 
 def _joint_names(n: int, prefix: str = '') -> tuple[str, ...]:
     return tuple(f'{prefix}joint_{i}' for i in range(1, n + 1))
@@ -55,10 +72,8 @@ class SixLinkArm:
 
     def __post_init__(self):
         for name in ('l1', 'l2', 'l3', 'l4', 'le'):
-            length, positive = getattr(self, name), name in ('l2', 'l3')
-            if not math.isfinite(length) or length < 0.0 or (positive and length == 0.0):
-                bound = '> 0' if positive else '>= 0'
-                raise ValueError(f'{name} must be a finite length {bound} m, got {length}')
+            low = MIN_LINK_LENGTH if name in ('l2', 'l3') else 0.0
+            _check_range(name, getattr(self, name), low, MAX_LENGTH, 'm')
         _check_names(self.joint_names, 6)
         _check_limits(self.lower, self.upper, 6)
         object.__setattr__(self, 'joint_names', tuple(self.joint_names))
@@ -110,18 +125,24 @@ class ThreeLinkArm:
     joint_names: tuple[str, ...] = field(default=_joint_names(3, 'three_link_'))
 
     def __post_init__(self):
-        for name in ('lengths', 'masses', 'actuator_inertias'):
+        for name, high, unit in (('lengths', MAX_LENGTH, 'm'), ('masses', MAX_MASS, 'kg'),
+                                 ('actuator_inertias', MAX_INERTIA, 'kg m^2')):
             values = np.asarray(getattr(self, name), dtype=np.float64)
-            if values.shape != (3,) or not np.isfinite(values).all() or (values < 0).any():
-                raise ValueError(f'{name} must be three finite numbers >= 0, got '
+            if values.shape != (3,) or not ((values >= 0.0) & (values <= high)).all():
+                raise ValueError(f'{name} must be three numbers from 0 to {high:g} {unit}, got '
                                  f'{preview(values.ravel().tolist())}')
             object.__setattr__(self, name, tuple(float(v) for v in values))
-        if self.lengths[1] <= 0.0 or self.lengths[2] <= 0.0:
-            raise ValueError(f'l2 and l3 must be > 0 m, got {self.lengths[1:]}')
-        if not (math.isfinite(self.gravity) and self.gravity >= 0.0):
-            raise ValueError(f'gravity must be a finite number >= 0 m/s^2, got {self.gravity}')
+        for k in (1, 2):
+            _check_range(f'l{k + 1}', self.lengths[k], MIN_LINK_LENGTH, MAX_LENGTH, 'm')
+        _check_range('gravity', self.gravity, 0.0, MAX_GRAVITY, 'm/s^2')
         _check_names(self.joint_names, 3)
         object.__setattr__(self, 'joint_names', tuple(self.joint_names))
+
+
+def _check_range(name: str, value: float, low: float, high: float, unit: str) -> None:
+    """Raise ValueError unless ``low <= value <= high`` (which also refuses NaN)."""
+    if not low <= value <= high:
+        raise ValueError(f'{name} must be from {low:g} to {high:g} {unit}, got {value:g}')
 
 
 def _check_names(names, n_joints: int) -> None:

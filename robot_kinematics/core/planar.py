@@ -32,8 +32,9 @@ def two_link_angles(l2: float, l3: float, r, h, tolerance: float, xp):
     tolerance : float
         Distance, m: a point more than half of it beyond the chain's reach is
         out of reach (the chain then stretches or folds towards it); within
-        half of it of the stretched or folded reach the elbow is exactly so
-        (theta3 = 0 or pi), which keeps theta3 on a joint limit there.
+        half of it of the stretched or folded reach the elbow is flagged
+        singular. The elbow is the exact one wherever the point is within
+        reach, and stretched or folded exactly where it is beyond.
     xp : namespace
         :data:`~robot_kinematics.core.backend.SCALAR` or ``ARRAY``.
 
@@ -50,10 +51,10 @@ def two_link_angles(l2: float, l3: float, r, h, tolerance: float, xp):
     out_of_reach = (beyond > 0.5 * tolerance) | (within > 0.5 * tolerance)
     stretched, folded = abs(beyond) <= 0.5 * tolerance, abs(within) <= 0.5 * tolerance
     two_l2_l3 = 2.0 * l2 * l3
-    one_minus_cos3 = xp.where(stretched, 0.0, xp.where(folded, 2.0, xp.clip(
-        ((l2 + l3) ** 2 - distance_sq) / two_l2_l3, 0.0, 2.0)))
-    one_plus_cos3 = xp.where(folded, 0.0, xp.where(stretched, 2.0, xp.clip(
-        (distance_sq - (l2 - l3) ** 2) / two_l2_l3, 0.0, 2.0)))
+    # Exact wherever double precision resolves the elbow; clipped (stretched or folded) only
+    # where the point lies beyond the reach.
+    one_minus_cos3 = xp.clip(((l2 + l3) ** 2 - distance_sq) / two_l2_l3, 0.0, 2.0)
+    one_plus_cos3 = xp.clip((distance_sq - (l2 - l3) ** 2) / two_l2_l3, 0.0, 2.0)
     cos3 = xp.where(one_plus_cos3 < one_minus_cos3, one_plus_cos3 - 1.0, 1.0 - one_minus_cos3)
     sin3 = xp.sqrt(one_minus_cos3 * one_plus_cos3)
     theta3 = xp.atan2(sin3, cos3)

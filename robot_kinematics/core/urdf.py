@@ -47,6 +47,9 @@ ElementTree.register_namespace('robot_kinematics', PROJECT)
 MAX_DESCRIPTION_LENGTH = 1_000_000
 """Longest URDF text read, characters."""
 
+MAX_GEAR_RATIO = 1e4
+"""Largest accepted ``drake:gear_ratio``: the rotor inertia is reflected by its square."""
+
 MATCH_TOLERANCE = 1e-9
 """Largest difference from the paper's structure accepted in a read URDF, m or rad."""
 
@@ -172,10 +175,12 @@ def _read_dynamics(robot, joint_names) -> dict:
         joint, inertia = transmission.find('joint'), transmission.find(
             f'actuator/{{{DRAKE}}}rotor_inertia')
         if joint is not None and inertia is not None and joint.get('name') in inertias:
-            ratio = transmission.find(f'actuator/{{{DRAKE}}}gear_ratio')
-            inertias[joint.get('name')] = (_value(inertia, 'rotor_inertia')
-                                           * (1.0 if ratio is None else
-                                              _value(ratio, 'gear_ratio')) ** 2)
+            ratio_element = transmission.find(f'actuator/{{{DRAKE}}}gear_ratio')
+            ratio = 1.0 if ratio_element is None else _value(ratio_element, 'gear_ratio')
+            if not 0.0 < ratio <= MAX_GEAR_RATIO:
+                raise ValueError(f'joint {preview(joint.get("name"))}: gear_ratio must be > 0 '
+                                 f'and at most {MAX_GEAR_RATIO:g}, got {ratio:g}')
+            inertias[joint.get('name')] = _value(inertia, 'rotor_inertia') * ratio * ratio
     gravity = robot.find(f'{{{PROJECT}}}gravity')
     return {'actuator_inertias': tuple(inertias[name] for name in joint_names),
             'gravity': STANDARD_GRAVITY if gravity is None else _value(gravity, 'gravity')}
