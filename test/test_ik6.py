@@ -263,4 +263,3 @@ def test_a_solution_that_misses_the_pose_is_never_valid():
         valid = solutions.valid
         assert (solutions.position_error[valid] <= 1e-9).all()
         assert (solutions.orientation_error[valid] <= 1e-9).all()
-
