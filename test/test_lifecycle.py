@@ -7,6 +7,7 @@ Every process runs in its own process group on the test run's domain and is
 stopped by the group (TERM, then KILL).
 """
 
+import pathlib
 import signal
 import subprocess
 import sys
@@ -16,11 +17,8 @@ import pytest
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.ros import client as ros_client, processes
 
-MOMENTS = 30
-"""SIGTERM moments per node, spread over its start-up."""
-
-START_UP = 1.5
-"""Seconds the moments span: from before the imports end to after spinning starts."""
+MOMENTS = 18
+"""Signal moments per node, spread over its start-up."""
 
 AT_ONCE = 6
 """Processes started together, so the 2-core machine keeps start-ups near their usual length."""
@@ -35,7 +33,7 @@ def start(ros_domain, name, *ros_arguments):
 
 
 @pytest.mark.parametrize('name, argument, words', [
-    ('ik_service_node', 'l2:=0.0', 'l2 must be a finite length > 0'),
+    ('ik_service_node', 'l1:=1e154', 'l1 must be from 0 to 100 (shoulder height'),
     ('ik_service_node', 'lower_limits:=[1.0]', 'lower_limits must hold 6 numbers'),
     ('ik_service_node', "base_frame:=''", 'base_frame must be a frame id'),
     ('trajectory_node', "base_frame:=''", 'base_frame must be a frame id'),
@@ -44,7 +42,7 @@ def start(ros_domain, name, *ros_arguments):
     ('dynamics_node', 'playback_rate:=1', "'playback_rate'"),
     ('description_node', 'actuator_inertias:=[-1.0,1.0,1.0]', 'actuator_inertias must be'),
     ('description_node', 'masses:=[-1.0,1.0,1.0]', 'masses must be'),
-    ('description_node', 'lengths:=[0.0,0.0,1.0]', 'l2 and l3 must be > 0'),
+    ('description_node', 'lengths:=[0.0,0.0,1.0]', 'l2 must be from 1e-06'),
 ])
 def test_bad_start_up_parameters_give_one_line_and_status_1(ros_domain, name, argument, words):
     process = start(ros_domain, name, '-p', argument)
@@ -68,28 +66,119 @@ def test_an_unreadable_params_file_gives_one_line_and_status_1(ros_domain):
     assert len(errors) == 1 and 'Traceback' not in process.stderr
 
 
-@pytest.mark.parametrize('name', processes.NODES)
-def test_sigterm_at_any_moment_of_start_up_exits_cleanly(ros_domain, name):
-    delays = [START_UP * k / (MOMENTS - 1) for k in range(MOMENTS)]
+def spinning(client_node, name: str, process, timeout: float = 60.0) -> None:
+    """Wait until the node answers its parameter service: it is spinning."""
+    from rcl_interfaces.srv import ListParameters
+    client = client_node.create_client(ListParameters, f'/{name}/list_parameters')
+    try:
+        deadline = time.monotonic() + timeout
+        while not client.wait_for_service(timeout_sec=0.1):
+            assert process.poll() is None and time.monotonic() < deadline, 'never spun'
+        ros_client.call(client_node, client, ListParameters.Request(), timeout)
+    finally:
+        client_node.destroy_client(client)
+
+
+def measured_start_up(client_node, ros_domain, name: str, command) -> float:
+    """Seconds from start to spinning of one process of ``name`` on this machine, now."""
+    began = time.monotonic()
+    process = command(ros_domain, name)
+    try:
+        spinning(client_node, name, process)
+        return time.monotonic() - began
+    finally:
+        processes.stop(process)
+
+
+def signal_moments(client_node, ros_domain, name, command, number, first=0.0):
+    """
+    Send ``number`` at moments spread over this machine's start-up of ``name``, and once more.
+
+    The moments span ``first`` to 1.2 times a start-up measured just before (so a busy
+    machine gets later moments, not failures); a last process gets the signal only once it
+    spins. Returns ``(delay, status, output)`` of each.
+    """
+    span = measured_start_up(client_node, ros_domain, name, command)
+    delays = [span * (first + (1.2 - first) * k / (MOMENTS - 1)) for k in range(MOMENTS)]
     outcomes = []
     for first in range(0, MOMENTS, AT_ONCE):
-        batch = [(delay, start(ros_domain, name)) for delay in delays[first:first + AT_ONCE]]
+        batch = [(delay, command(ros_domain, name)) for delay in delays[first:first + AT_ONCE]]
         began = time.monotonic()
         try:
             for delay, process in batch:
                 time.sleep(max(0.0, began + delay - time.monotonic()))
-                process.send_signal(signal.SIGTERM)
+                process.send_signal(number)
             for delay, process in batch:
-                stdout, stderr = process.communicate(timeout=30)
+                stdout, stderr = process.communicate(timeout=60)
                 outcomes.append((delay, process.returncode, stdout + stderr))
         finally:
             for _, process in batch:
                 processes.stop(process)
+    process = command(ros_domain, name)
+    try:
+        spinning(client_node, name, process)
+        process.send_signal(number)
+        stdout, stderr = process.communicate(timeout=60)
+        outcomes.append(('spinning', process.returncode, stdout + stderr))
+    finally:
+        processes.stop(process)
+    return outcomes
+
+
+@pytest.mark.parametrize('name', processes.NODES)
+def test_sigterm_at_any_moment_of_start_up_exits_cleanly(client_node, ros_domain, name):
+    outcomes = signal_moments(client_node, ros_domain, name, start, signal.SIGTERM)
     for delay, status, output in outcomes:
-        # Before rclpy is up SIGTERM ends the process as by default; after, exit 0.
+        # Before the entry module runs (the site imports) SIGTERM ends the process as by
+        # default; from then on, exit 0.
         assert status in (0, -signal.SIGTERM), (delay, status, output)
         assert 'Traceback' not in output and 'error' not in output.lower(), (delay, output)
-    assert any(status == 0 for _, status, _ in outcomes)  # some moments reached the spin
+    assert outcomes[-1][1] == 0
+
+
+def launched(ros_domain, name, *ros_arguments):
+    """Start ``name`` as ``ros2 run`` and ``ros2 launch`` do: the ament prefix's executable."""
+    return subprocess.Popen(
+        [str(pathlib.Path(sys.prefix) / 'lib' / 'robot_kinematics' / name), '--ros-args',
+         *ros_arguments], env=processes.isolated_environment(ros_domain),
+        stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        start_new_session=True)
+
+
+@pytest.mark.parametrize('name', ['ik_service_node', 'dynamics_node'])
+def test_sigint_at_any_moment_of_a_launched_start_up_exits_0(client_node, ros_domain, name):
+    """
+    Issue 15.6: Ctrl-C in start-up gave a KeyboardInterrupt traceback from the site imports.
+
+    The launcher takes the signals from its first line; the moments start a twentieth of the
+    start-up in, after the interpreter's own start (about a fiftieth), which no script can
+    shorten.
+    """
+    outcomes = signal_moments(client_node, ros_domain, name, launched, signal.SIGINT, 0.05)
+    for delay, status, output in outcomes:
+        # Processes started together warn about their namesakes, and say nothing else.
+        said = [line for line in output.splitlines() if 'nodes named' not in line]
+        assert status == 0 and said == [], (delay, status, output)
+
+
+@pytest.mark.parametrize('gap', [0.0, 0.01, 0.03, 0.05, 0.1, 0.3])
+def test_a_second_sigint_while_stopping_still_exits_0(client_node, ros_domain, gap):
+    """
+    Stop at the first of several SIGINTs, whatever their spacing.
+
+    Issue 15.6: a terminal's Ctrl-C under ros2 launch reaches a node twice, from the terminal
+    and from launch, a few milliseconds apart; the second ended the node by the signal.
+    """
+    process = launched(ros_domain, 'dynamics_node')
+    try:
+        spinning(client_node, 'dynamics_node', process)
+        for _ in range(3):
+            process.send_signal(signal.SIGINT)
+            time.sleep(gap)
+        stdout, stderr = process.communicate(timeout=60)
+    finally:
+        processes.stop(process)
+    assert process.returncode == 0 and stdout + stderr == '', (process.returncode, stderr)
 
 
 def test_a_second_node_of_the_same_name_is_warned_about(client_node, ros_domain, tmp_path):

@@ -126,3 +126,73 @@ def test_the_venv_is_an_ament_prefix_for_both_packages():
             del os.environ['AMENT_PREFIX_PATH']
         else:
             os.environ['AMENT_PREFIX_PATH'] = env_prefix
+
+
+def test_ros2_launch_finds_the_launch_files_by_walking_the_share_folder():
+    """Issue 15.8: ros2launch walks the share folder (os.walk follows no linked folder)."""
+    share = pathlib.Path(sys.prefix) / 'share' / 'robot_kinematics'
+    found = {name for _, _, names in os.walk(share) for name in names}
+    assert {'robot_kinematics.launch.py', 'display.launch.py', 'robot_kinematics.yaml',
+            'three_link_arm.urdf', 'display.rviz'} <= found
+
+
+def test_local_setup_adds_the_package_and_its_message_types_alone():
+    """What sourcing .venv/local_setup.sh after another ROS 2 setup gives that ros2."""
+    prefix = pathlib.Path(sys.prefix)
+    done = subprocess.run(
+        ['sh', '-c', '. "$1" && printf "%s\\n" "$AMENT_PREFIX_PATH" "$PYTHONPATH" '
+         '"$LD_LIBRARY_PATH"', 'sh', str(prefix / 'local_setup.sh')],
+        env={'PATH': os.environ['PATH'], 'AMENT_PREFIX_PATH': '/opt/ros/jazzy',
+             'PYTHONPATH': '/opt/ros/jazzy/lib/python3.11/site-packages'},
+        capture_output=True, text=True, check=True)
+    ament, python_path, library_path = done.stdout.splitlines()
+    assert ament == f'{prefix}:/opt/ros/jazzy'
+    assert python_path == f'{prefix}/overlay/python:/opt/ros/jazzy/lib/python3.11/site-packages'
+    assert library_path == f'{prefix}/overlay/lib'
+    assert os.listdir(prefix / 'overlay' / 'python') == ['robot_kinematics_msgs']
+    libraries = os.listdir(prefix / 'overlay' / 'lib')
+    assert libraries and all(name.startswith('librobot_kinematics_msgs__') for name in libraries)
+    # The outer ros2's Python imports the message types from the overlay alone.
+    imported = subprocess.run(
+        [sys.executable, '-c', 'import robot_kinematics_msgs.srv as s; print(s.SolveIK.__name__)'],
+        env={**os.environ, 'PYTHONPATH': str(prefix / 'overlay' / 'python')},
+        capture_output=True, text=True, check=True)
+    assert imported.stdout.strip() == 'SolveIK'
+
+
+def test_the_wheel_environment_puts_this_prefix_first_and_drops_other_pythons():
+    from robot_kinematics.ros import entry
+    prefix_lib = str(pathlib.Path(sys.prefix) / 'lib')
+    outer = {'LD_LIBRARY_PATH': '/opt/outer/lib',
+             'PYTHONPATH': '/opt/ros/jazzy/lib/python3.12/site-packages:/home/me/tools'}
+    changed = entry.wheel_environment(outer)
+    parts = changed['LD_LIBRARY_PATH'].split(os.pathsep)
+    assert parts[0] == prefix_lib and parts[-1] == '/opt/outer/lib'
+    assert changed['PYTHONPATH'] == '/home/me/tools'
+    assert entry.wheel_environment(changed) is None  # once in it, no restart
+
+
+def test_a_node_started_by_another_prefixs_ros2_serves(client_node, ros_domain):
+    """
+    Serve when started by a ros2 of another prefix, as /opt/ros/jazzy's would be.
+
+    Issue 15.8: ros2 of another prefix has done the wheels' start-up for its own environment,
+    so a node it runs inherits LD_LIBRARY_PATH without this venv's lib/ (and, from /opt/ros,
+    a PYTHONPATH of another Python); the node failed to import robot_kinematics_msgs.
+    """
+    from robot_kinematics.ros import client as ros_client, processes
+    env = processes.isolated_environment(ros_domain)
+    env.update(_ROS_WHEELS_BOOTSTRAP_COMPLETE='1', LD_LIBRARY_PATH='/nonexistent/outer/lib',
+               PYTHONPATH='/opt/ros/jazzy/lib/python3.12/site-packages')
+    node = subprocess.Popen(
+        [str(pathlib.Path(sys.prefix) / 'lib' / 'robot_kinematics' / 'ik_service_node'),
+         '--ros-args', '-r', '__node:=outer_ik', '-r', 'solve_ik:=/outer/solve_ik'],
+        env=env, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+        text=True, start_new_session=True)
+    try:
+        client = ros_client.solve_ik_client(client_node, '/outer/solve_ik')
+        request = ros_client.solve_ik_request((0.6, 0.1, 0.35), (0.5, 0.5, 0.5, 0.5))
+        response = ros_client.call(client_node, client, request, 60.0)
+    finally:
+        processes.stop(node)
+    assert response.success, node.stdout.read()

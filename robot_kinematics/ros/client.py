@@ -73,13 +73,36 @@ def wait_until(node, condition, timeout: float, what: str) -> None:
         executor.spin_once(timeout_sec=0.05)
 
 
+RESEND_AFTER = 0.5
+"""Seconds an unanswered request waits before it is sent again; the wait doubles each time."""
+
+
 def call(node, client, request, timeout: float = 10.0):
-    """Call a service and return its response; waits for the service first."""
+    """
+    Call a service and return its response; waits for the service first.
+
+    ``wait_for_service`` returns once this client's request writer has matched
+    the service, which can be before the service's response writer has matched
+    this client's reader: a response sent then is lost. A request unanswered
+    after :data:`RESEND_AFTER` seconds is therefore sent again (the services
+    called here answer the same request the same way), until ``timeout``.
+    """
+    deadline = time.monotonic() + timeout
     if not client.wait_for_service(timeout_sec=timeout):
         raise Timeout(f'service {client.srv_name} is not available after {timeout:g} s')
-    future = client.call_async(request)
-    wait_until(node, future.done, timeout, f'a response from {client.srv_name}')
-    return future.result()
+    wait = RESEND_AFTER
+    while True:
+        future = client.call_async(request)
+        try:
+            wait_until(node, future.done, min(wait, max(deadline - time.monotonic(), 0.0)),
+                       f'a response from {client.srv_name}')
+            return future.result()
+        except Timeout:
+            client.remove_pending_request(future)
+            if time.monotonic() >= deadline:
+                raise Timeout(f'timed out after {timeout:g} s waiting for a response from '
+                              f'{client.srv_name}') from None
+        wait *= 2
 
 
 def set_parameters(node, target: str, values: dict, timeout: float = 10.0) -> list:

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
 from rclpy.clock import Clock, ClockType
+from rclpy.exceptions import InvalidParameterValueException, ParameterException
 from robot_kinematics.core.validation import preview, shorten
 
 
@@ -59,7 +60,13 @@ def manage(node, specs: dict, build, apply):
     them); each accepted change hands what it built to ``apply``.
     """
     for name, spec in specs.items():
-        node.declare_parameter(name, spec.default, spec.descriptor())
+        try:
+            node.declare_parameter(name, spec.default, spec.descriptor())
+        except InvalidParameterValueException:  # the only check at declaration: the range
+            raise ValueError(f'{name} must be from {spec.low:g} to {spec.high:g} '
+                             f'({spec.description})') from None
+        except ParameterException as error:  # rclpy appends the name it already gave
+            raise ValueError(str(error).removesuffix(f': {name}')) from None
     values = current_values(node, specs)
     built = build(values)
     _guard(node, specs, build, apply, values)

@@ -6,16 +6,20 @@ Run nodes until Ctrl-C or SIGTERM, one way for every executable.
 One documented behaviour for all nodes: bad start-up input (an unreadable
 params file, a parameter of the wrong type, out of range or not fitting the
 others) prints one line naming it and exits with status 1; SIGINT or SIGTERM
-at any moment exits 0 without a traceback; a spinning node looks for it every
-:data:`SIGNAL_CHECK_PERIOD` (before rclpy is up, SIGTERM ends the process as
-the signal does by default).
+at any moment, any number of times, exits 0 without a traceback.
+
+rclpy's own signal handlers are left out: they shut the context down from the
+first signal and restore the default action while the nodes are still being
+destroyed, so that a second SIGINT (a terminal's Ctrl-C reaches a node once
+from the terminal and once more from ``ros2 launch``) ended the process by the
+signal. Here the first signal only asks the spin loop to stop, later ones are
+ignored (to the end of the process), and the loop looks for the request every
+:data:`SIGNAL_CHECK_PERIOD`.
 
 The nodes spin in rclpy's C++ ``EventsExecutor`` (``rclpy.experimental``,
 jazzy): it dispatches each ready entity from its own callback instead of
-rebuilding a wait set of every entity on each wake, which took the dynamics
-node's CPU per ``joint_states`` message at 1 kHz from about 760 to 430 us
-(README, Benchmarks). An older jazzy rclpy without it gets the
-``SingleThreadedExecutor``, with the same behaviour, slower.
+rebuilding a wait set of every entity on each wake. An older jazzy rclpy
+without it gets the ``SingleThreadedExecutor``, with the same behaviour.
 """
 
 import ctypes
@@ -27,6 +31,7 @@ import sys
 import rclpy
 from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException
+from rclpy.signals import SignalHandlerOptions
 try:
     from rclpy.experimental import EventsExecutor as Executor
 except ImportError:  # jazzy's rclpy before 7.1.4 (April 2025) has only the wait-set executors
@@ -39,40 +44,33 @@ ERROR_LENGTH = 300
 SIGNAL_CHECK_PERIOD = 0.1
 """Longest time, s, between two looks for a signal while the executor waits."""
 
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
 
 def run(*node_classes, args=None, program: str = 'robot-kinematics') -> int:
     """Initialise rclpy with ``args``, spin one node of each class together, shut down cleanly."""
-    nodes, status, initialised = [], 0, False
-    spinning = []
-
-    def interrupt(number, frame):
-        # rclpy's own handler, which runs first, has shut the context down: a spinning
-        # executor returns by itself, while a KeyboardInterrupt would end the callback it
-        # runs as a logged failure.
-        if not spinning:
-            raise KeyboardInterrupt
-
+    nodes, status, stop = [], 0, []
+    for number in STOP_SIGNALS:
+        signal.signal(number, lambda number, frame: stop.append(number))
     try:
-        signal.signal(signal.SIGINT, interrupt)
-        rclpy.init(args=args)
-        initialised = True
+        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
         for node_class in node_classes:
-            nodes.append(node_class())
+            if not stop:
+                nodes.append(node_class())
         executor = Executor()
         for node in nodes:
             executor.add_node(node)
-        # What start-up made (modules, types, the nodes: 38,000 objects) lives as long as the
-        # process; frozen, a full collection skips it (22 ms a pass instead of 0.01).
+        # What start-up made (modules, types, the nodes) lives as long as the process; frozen,
+        # a full collection skips it.
         gc.freeze()
         # Python runs signal handlers only between two slices: the executor's C++ loop
         # holds no GIL and never returns for a signal on its own.
-        spinning.append(True)
-        while rclpy.ok():
+        while not stop and rclpy.ok():
             executor.spin_once(timeout_sec=SIGNAL_CHECK_PERIOD)
-    except (KeyboardInterrupt, ExternalShutdownException):
+    except ExternalShutdownException:
         pass
-    except Exception as error:  # a start-up failure, unless a signal shut the context down
-        if not initialised or rclpy.ok():
+    except Exception as error:  # a start-up failure, unless a signal asked to stop
+        if not stop:
             print(f'{program}: error: {shorten(str(error), ERROR_LENGTH)}', file=sys.stderr)
             status = 1
     finally:
@@ -82,6 +80,10 @@ def run(*node_classes, args=None, program: str = 'robot-kinematics') -> int:
             except Exception:  # the context may be gone already; nothing is left to release
                 pass
         rclpy.try_shutdown()
+        # The process is on its way out. Python's finalisation gives every signal it handles
+        # back its default action, under which a late Ctrl-C would still end it by the signal.
+        for number in STOP_SIGNALS:
+            signal.signal(number, signal.SIG_IGN)
     return status
 
 
