@@ -101,28 +101,56 @@ def test_setting_the_geometry_once_moves_both_the_trajectory_and_the_torques(
         client_node.destroy_subscription(profiles.subscription)
 
 
+REFUSED_DESCRIPTIONS = [
+    (three_link_urdf(replace(PAPER, lengths=(0.2, 0.4, 0.3))).replace(
+        '<axis xyz="0.0 -1.0 0.0" />', '<axis xyz="0.0 1.0 0.0" />', 1),
+     "joint three_link_joint_2 axis xyz is 0.0 1.0 0.0; the paper's 3-link arm"),
+    # Issue 15.1: lengths of 1e154 overflowed (l2 + l3)**2 and ended trajectory_node.
+    (three_link_urdf().replace('<origin xyz="0.4 0.0 0.0"', '<origin xyz="1e154 0.0 0.0"'),
+     'lengths must be three numbers from 0 to 100 m'),
+    # Issue 15.5: a 200,000-character joint name was accepted and logged whole.
+    (three_link_urdf(replace(PAPER, joint_names=('j' * 200_000, 'b', 'c'))),
+     'names a joint of 200000 characters, more than max_name_length (256)'),
+]
+
+
+@pytest.mark.parametrize('text, refused', REFUSED_DESCRIPTIONS)
 def test_a_description_of_another_structure_is_refused_and_the_arm_kept(
-        client_node, nodes, trajectories):
-    flipped = three_link_urdf(replace(PAPER, lengths=(0.2, 0.4, 0.3))).replace(
-        '<axis xyz="0.0 -1.0 0.0" />', '<axis xyz="0.0 1.0 0.0" />', 1)
-    publisher = client_node.create_publisher(String, 'robot_description', LATCHED)
+        client_node, nodes, trajectories, text, refused):
+    publisher = client_node.create_publisher(String, 'robot_description', VOLATILE)
     seen = len(trajectories)
+    logged_before = {name: nodes[name].log_path.read_text().count(refused)
+                     for name in ('trajectory', 'dynamics')}
     try:
         ros_client.wait_until(client_node, lambda: publisher.get_subscription_count() >= 2,
                               TIMEOUT, 'the description followers')
-        publisher.publish(String(data=flipped))
-        refused = "joint three_link_joint_2 axis xyz is 0.0 1.0 0.0; the paper's 3-link arm"
+        publisher.publish(String(data=text))
 
         def logged():
-            return all(refused in nodes[name].log_path.read_text()
+            return all(nodes[name].log_path.read_text().count(refused) > logged_before[name]
                        for name in ('trajectory', 'dynamics'))
         ros_client.wait_until(client_node, logged, TIMEOUT, 'both nodes to refuse it')
     finally:
         client_node.destroy_publisher(publisher)
+    for name in ('trajectory', 'dynamics'):
+        assert all(len(line) < 700 for line in nodes[name].log_path.read_text().splitlines())
     deadline = time.monotonic() + 1.0
     while time.monotonic() < deadline:
         ros_client.executor_for(client_node).spin_once(timeout_sec=0.05)
     assert len(trajectories) == seen and on_the_line(PAPER, trajectories[-1])
+    assert all(process.poll() is None for process in nodes.values())
+
+
+@pytest.mark.parametrize('change, words', [
+    ({'lengths': [0.0, 0.4, 1e308]}, 'lengths must be three numbers from 0 to 100 m'),
+    ({'masses': [20.0, 1e308, 7.5]}, 'masses must be three numbers from 0 to 100000 kg'),
+    ({'gravity': 1e308}, 'Parameter gravity out of range Min: 0.0, Max: 100.0'),
+])
+def test_the_description_node_refuses_physical_parameters_out_of_range(client_node, nodes,
+                                                                       change, words):
+    """Issue 15.1, 15.3: accepted, they ended trajectory_node or published inf torques."""
+    results = ros_client.set_parameters(client_node, 'description_node', change, TIMEOUT)
+    assert not results[0].successful and words in results[0].reason
     assert all(process.poll() is None for process in nodes.values())
 
 

@@ -343,6 +343,8 @@ BAD_TRAJECTORIES = [
     ({'points': [point(0), point(1, time_from_start=Duration(sec=10_000))]},
      'later than max_playback_duration (3600 s)'),
     ({'points': [point(k) for k in range(100_001)]}, 'more than max_points (100000)'),
+    # Issue 15.9: refused from its serialized size, before it is converted.
+    ({'points': [point(k) for k in range(150_000)]}, 'serialized bytes are more than'),
 ]
 
 
@@ -362,6 +364,24 @@ def test_bad_trajectories_are_rejected_with_a_logged_reason(client_node, pipelin
                    for p in profiles.profiles)
     assert dynamics.poll() is None
     assert 'Warning' not in dynamics.log_path.read_text().replace('[WARN]', '')
+
+
+def test_a_slow_playback_of_a_far_point_is_refused_before_any_overflow(client_node, pipeline):
+    """Issue 15.4: 1e8 s at a hundredth of real time overflowed an int64 cast and passed."""
+    dynamics = pipeline['dynamics']
+    logged = len(log_lines(dynamics, 'rejected a trajectory'))
+    results = ros_client.set_parameters(client_node, 'dynamics_node', {'playback_rate': 0.01})
+    assert results[0].successful
+    try:
+        publish(client_node, trajectory(client_node, points=[
+            point(0), point(1, time_from_start=Duration(sec=100_000_000))]))
+        ros_client.wait_until(client_node, lambda: len(log_lines(
+            dynamics, 'rejected a trajectory')) > logged, TIMEOUT, 'the logged rejection')
+    finally:
+        ros_client.set_parameters(client_node, 'dynamics_node', {'playback_rate': 1.0})
+    line = log_lines(dynamics, 'rejected a trajectory')[-1]
+    assert 'playback would end 1e+10 s from now' in line
+    assert 'RuntimeWarning' not in dynamics.log_path.read_text()
 
 
 def test_an_oversized_frame_id_is_rejected_with_a_short_message(client_node, pipeline):
@@ -504,6 +524,8 @@ def test_start_and_end_swap_atomically(client_node, trajectories):
     ({'playback_rate': 1e-9}, 'playback_rate'),
 
     ({'max_points': 0}, 'max_points'),
+    ({'max_points': 100_001}, 'max_points'),  # issue 15.10: limits bound the node's memory
+    ({'max_name_length': 4097}, 'max_name_length'),
 ])
 def test_dynamics_node_rejects_bad_parameters(client_node, pipeline, change, words):
     results = ros_client.set_parameters(client_node, 'dynamics_node', change)

@@ -118,6 +118,20 @@ def path_message(header: Header, move: LineTrajectory) -> Path:
     return Path(header=header, poses=poses)
 
 
+def trajectory_byte_limit(n_joints: int, max_points: int, max_name_length: int) -> int:
+    """
+    Largest serialized (CDR) size of a ``JointTrajectory`` within the limits, bytes.
+
+    A trajectory of ``n_joints`` joints, at most ``max_points`` points (each
+    with at most four arrays of ``n_joints`` values and a duration) and names
+    of at most ``max_name_length`` characters (up to 4 bytes each in UTF-8)
+    is never larger; a larger message is refused before it is converted.
+    """
+    name = 4 + 4 * max_name_length + 1 + 3
+    point = 4 * (8 + 8 * n_joints) + 8
+    return 4 + 8 + name + 4 + n_joints * name + 4 + max_points * point
+
+
 def trajectory_arrays(trajectory: JointTrajectory, joint_names, max_points: int):
     """
     Read times (s) and q, qd, qdd (N, 3) of a trajectory, in the order of ``joint_names``.

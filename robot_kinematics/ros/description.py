@@ -9,47 +9,77 @@ topic (``std_msgs/String``; from transient-local publishers, as
 ``robot_state_publisher`` and ``description_node`` are, and volatile ones alike). Until a
 description arrives they use the paper's arm; a description that is not the
 paper's structure is refused with a warning naming what differs, and the node
-keeps the arm it has. A description longer than
-:data:`~robot_kinematics.core.urdf.MAX_DESCRIPTION_LENGTH` is refused before it
-is parsed.
+keeps the arm it has. A description larger than :data:`MAX_DESCRIPTION_BYTES`
+is refused before it is converted.
 """
 
+from collections import deque
+
+from rclpy.serialization import deserialize_message
 from robot_kinematics.core.models import ThreeLinkArm
-from robot_kinematics.core.urdf import three_link_from_urdf
+from robot_kinematics.core.urdf import MAX_DESCRIPTION_LENGTH, three_link_from_urdf
 from robot_kinematics.core.validation import shorten
+from robot_kinematics.ros import runner
 from robot_kinematics.ros.qos import LATCHED, QUIET_SUBSCRIPTION, VOLATILE
 from std_msgs.msg import String
 
 TOPIC = 'robot_description'
 
+MAX_DESCRIPTION_BYTES = 4 * MAX_DESCRIPTION_LENGTH + 16
+"""Largest serialized description read: the longest text in UTF-8 and the message's framing."""
+
 
 def follow(node, use) -> None:
-    """Call ``use(arm)`` with the 3-link arm of each new ``robot_description`` that differs."""
-    state = {'arm': ThreeLinkArm(), 'text': None}
+    """
+    Call ``use(arm)`` with the 3-link arm of each new ``robot_description`` that differs.
 
-    def on_description(message: String) -> None:
-        if message.data == state['text']:
+    The description arrives serialized, so that an oversized one is refused unread and the
+    twin of a transient-local publication (both subscriptions get it) is dropped before it
+    is converted. Joint names longer than the node's ``max_name_length`` are refused. No
+    failure, of reading or of ``use``, ends the node: it keeps the arm it has.
+    """
+    current, seen = [ThreeLinkArm()], deque(maxlen=32)
+    logger = node.get_logger()
+
+    def read(data: bytes) -> ThreeLinkArm:
+        if len(data) > MAX_DESCRIPTION_BYTES:
+            raise ValueError(f'it has {len(data)} serialized bytes, more than '
+                             f'{MAX_DESCRIPTION_BYTES}')
+        arm = three_link_from_urdf(deserialize_message(data, String).data)
+        longest, limit = max(map(len, arm.joint_names)), node.get_parameter(
+            'max_name_length').value
+        if longest > limit:
+            raise ValueError(f'it names a joint of {longest} characters, more than '
+                             f'max_name_length ({limit})')
+        return arm
+
+    def on_description(data: bytes, info) -> None:
+        identity = (info['source_timestamp'], info['publication_sequence_number'])
+        if identity in seen:
             return  # the same publication through the other subscription
-        state['text'] = message.data
+        seen.append(identity)
         try:
-            arm = three_link_from_urdf(message.data)
+            arm = read(data)
         except ValueError as error:
-            node.get_logger().warning(f'refused a robot_description: {shorten(str(error), 500)}')
+            logger.warning(f'refused a robot_description: {shorten(str(error), 500)}')
             return
         except Exception as error:  # a subscription callback must not end the node
-            node.get_logger().error(f'failed on a robot_description: '
-                                    f'{shorten(repr(error), 500)}')
+            logger.error(f'failed on a robot_description: {shorten(repr(error), 500)}')
             return
-        if arm != state['arm']:
-            state['arm'] = arm
-            node.get_logger().info(
-                f'robot_description: lengths {arm.lengths} m, masses {arm.masses} kg, '
-                f'actuator inertias {arm.actuator_inertias} kg m^2, gravity {arm.gravity} '
-                f'm/s^2, joints {list(arm.joint_names)}')
+        if arm == current[0]:
+            return
+        current[0] = arm
+        logger.info(f'robot_description: lengths {arm.lengths} m, masses {arm.masses} kg, '
+                    f'actuator inertias {arm.actuator_inertias} kg m^2, gravity {arm.gravity} '
+                    f'm/s^2, joints {list(arm.joint_names)}')
+        try:
             use(arm)
+        except Exception as error:
+            logger.error(f'failed to take the new robot_description: '
+                         f'{shorten(repr(error), 500)}')
 
     # Transient local for robot_state_publisher's latched description, volatile for a plain
     # publisher (ros2 topic pub): the same two as dynamics_node's trajectory input.
     for qos in (LATCHED, VOLATILE):
-        node.create_subscription(String, TOPIC, on_description, qos,
-                                 event_callbacks=QUIET_SUBSCRIPTION)
+        node.create_subscription(String, TOPIC, runner.with_message_info(on_description), qos,
+                                 event_callbacks=QUIET_SUBSCRIPTION, raw=True)

@@ -127,13 +127,14 @@ class LiveBreakdown:
         rows = state_torque_terms(arm, q, estimate.qd if ready else ZERO,
                                   estimate.qdd if ready else ZERO)
         *rows, total = rows
-        gravity = rows[-1]
-        self._gravity_publisher.publish(conversions.joint_state(state.header, names, q, gravity))
-        if not ready:
-            return
+        # The total is finite only where every term is: nothing non-finite is published.
         if not all(map(math.isfinite, total)):
             self._warn('overflow', 'the torques overflow: filter reset')
             self._estimator.reset()
+            return
+        self._gravity_publisher.publish(conversions.joint_state(state.header, names, q,
+                                                                rows[-1]))
+        if not ready:
             return
         terms = {name: [row] for name, row in zip(TERM_NAMES, rows)}
         terms['total'] = [total]

@@ -52,6 +52,14 @@ class Spec:
         return descriptor
 
 
+MAX_NAME_LENGTH = 4096
+"""Largest ``max_name_length`` a node accepts, characters: it bounds every kept name."""
+
+NAME_LENGTH = Spec(256, 'longest accepted frame id or joint name, characters', 1,
+                   MAX_NAME_LENGTH)
+"""The ``max_name_length`` parameter every node declares."""
+
+
 def manage(node, specs: dict, build, apply):
     """
     Declare ``specs``, build from their values and keep later changes going through ``build``.

@@ -27,7 +27,7 @@ PARAMETERS = {
     'actuator_inertias': Spec(list(PAPER.actuator_inertias), 'Ia1, Ia2, Ia3 reflected to the '
                                                              'joints, kg m^2'),
     'gravity': Spec(PAPER.gravity, 'gravity along -z, m/s^2', 0.0, 100.0),
-    'max_name_length': Spec(256, 'longest accepted joint name, characters', 1, 65_536),
+    'max_name_length': parameters.NAME_LENGTH,
 }
 
 

@@ -27,6 +27,7 @@ from collections import deque
 import numpy as np
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
+from rclpy.serialization import deserialize_message
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.state_estimator import MAX_WINDOW, StateEstimator
@@ -41,6 +42,8 @@ from std_msgs.msg import Header
 from trajectory_msgs.msg import JointTrajectory
 
 PAPER = ThreeLinkArm()
+MAX_POINTS = 100_000
+"""Largest accepted ``max_points``: with it the node's worst case stays under 512 MiB."""
 SLOWEST_RATE = 1e-3
 """Slowest paced playback, a thousandth of real time."""
 PARAMETERS = {
@@ -53,12 +56,11 @@ PARAMETERS = {
                          2, MAX_WINDOW),
     'max_state_gap': Spec(0.1, 'longest gap between two joint_states before the filter '
                                'resets, s', 1e-6, 3600.0),
-    'max_state_joints': Spec(256, 'most joints a joint_states message may name', 3, 65_536),
+    'max_state_joints': Spec(256, 'most joints a joint_states message may name', 3, 1024),
     'loop_playback': Spec(False, 'play the last trajectory again, stamped anew, each time its '
                                  'playback ends (for RViz)'),
-    'max_points': Spec(100_000, 'largest accepted trajectory, points', 1, 10_000_000),
-    'max_name_length': Spec(256, 'longest accepted frame id or joint name, characters', 1,
-                            65_536),
+    'max_points': Spec(MAX_POINTS, 'largest accepted trajectory, points', 1, MAX_POINTS),
+    'max_name_length': parameters.NAME_LENGTH,
     'max_playback_duration': Spec(3600.0, 'longest accepted playback (duration / '
                                           'playback_rate, and any wait for a future start), s',
                                   0.001, 1e7),
@@ -71,8 +73,11 @@ TICK_NS = (1_000_000, 100_000_000)
 """Shortest and longest wait between playback ticks, ns."""
 
 LARGE = 10_000
-"""Points (or frame-id characters) from which a trajectory's memory is handed back to the
-operating system once it is gone (:func:`~robot_kinematics.ros.runner.release_memory`)."""
+"""Points from which a trajectory's memory is handed back to the operating system once it
+is gone (:func:`~robot_kinematics.ros.runner.release_memory`)."""
+
+LARGE_BYTES = 1_000_000
+"""Serialized size from which a received trajectory's memory is handed back likewise."""
 
 
 def build_model(values: dict, arm: ThreeLinkArm) -> dict:
@@ -120,7 +125,7 @@ class DynamicsNode(Node):
         self._trajectory_subscriptions = [
             self.create_subscription(JointTrajectory, 'joint_trajectory',
                                      runner.with_message_info(self._on_trajectory), qos,
-                                     event_callbacks=events)
+                                     event_callbacks=events, raw=True)
             for qos, events in ((LATCHED, QUIET_SUBSCRIPTION), (VOLATILE, QUIET_SUBSCRIPTION))]
         self._live = LiveBreakdown(self, self._model)
         description.follow(self, self._use_arm)
@@ -142,15 +147,16 @@ class DynamicsNode(Node):
         elif self._last_move is not None:
             self._guarded(self._breakdown, self._last_move)
 
-    def _on_trajectory(self, trajectory: JointTrajectory, info) -> None:
+    def _on_trajectory(self, data: bytes, info) -> None:
+        """Take a serialized trajectory once, refusing it unread when it is too large."""
         identity = (info['source_timestamp'], info['publication_sequence_number'])
         if identity in self._seen:
             return
         self._seen.append(identity)
-        if max(len(trajectory.points), len(trajectory.header.frame_id)) >= LARGE:
+        if len(data) >= LARGE_BYTES:
             self._release_timer.reset()
         self._last_move = None
-        self._guarded(lambda message: self._breakdown(self._read(message)), trajectory)
+        self._guarded(lambda message: self._breakdown(self._read(message)), data)
 
     def _guarded(self, work, argument) -> None:
         try:
@@ -161,9 +167,16 @@ class DynamicsNode(Node):
             if self.context.ok():
                 self.get_logger().error(f'failed on a trajectory: {shorten(repr(error), 500)}')
 
-    def _read(self, trajectory: JointTrajectory) -> dict:
+    def _read(self, data: bytes) -> dict:
         """Check a trajectory against the limits; return its arrays, in the arm's joint order."""
         model = self._model
+        limit = conversions.trajectory_byte_limit(len(model['arm'].joint_names),
+                                                  model['max_points'], model['max_name_length'])
+        if len(data) > limit:
+            raise ValueError(f'its {len(data)} serialized bytes are more than a trajectory '
+                             f'within max_points ({model["max_points"]}) and max_name_length '
+                             f'({model["max_name_length"]}) can take ({limit})')
+        trajectory = deserialize_message(data, JointTrajectory)
         frame_id = trajectory.header.frame_id
         if len(frame_id) > model['max_name_length']:
             raise ValueError(f'its frame_id has {len(frame_id)} characters, more than '
@@ -185,15 +198,17 @@ class DynamicsNode(Node):
         arm, rate = model['arm'], model['playback_rate']
         time, start = move['time'], move['start']
         now = self.get_clock().now().nanoseconds
-        stamps = start + np.round(time * conversions.NANOSECONDS).astype(np.int64)
         # Paced playback starts at the trajectory's start, or now if that has passed, so that
-        # in real time a point is never published before its stamp.
+        # in real time a point is never published before its stamp. Checked in floats before
+        # any conversion to integer nanoseconds, which could overflow.
+        if rate > 0.0:
+            ends_in = max(start - now, 0) / conversions.NANOSECONDS + float(time[-1]) / rate
+            if not ends_in <= model['max_playback_duration']:
+                raise ValueError(f'its playback would end {ends_in:g} s from now, later than '
+                                 f'max_playback_duration ({model["max_playback_duration"]:g} s)')
+        stamps = start + np.round(time * conversions.NANOSECONDS).astype(np.int64)
         due = None if rate == 0.0 else max(start, now) + np.round(
             time / rate * conversions.NANOSECONDS).astype(np.int64)
-        if due is not None and (due[-1] - now) * 1e-9 > model['max_playback_duration']:
-            raise ValueError(f'its playback would end {(due[-1] - now) * 1e-9:g} s from now, '
-                             f'later than max_playback_duration '
-                             f'({model["max_playback_duration"]:g} s)')
         with np.errstate(all='ignore'):  # overflow is reported below, not as a warning
             terms = joint_torque_terms(arm, move['q'], move['qd'], move['qdd'])
         if not np.isfinite(terms.total).all():

@@ -33,7 +33,7 @@ PARAMETERS = {
     'lower_limits': Spec([-math.pi] * 6, 'lower joint limits, rad (6 values)'),
     'upper_limits': Spec([math.pi] * 6, 'upper joint limits, rad (6 values)'),
     'wrap_angles': Spec(True, 'wrap angles to (-pi, pi]; false keeps the raw branch values'),
-    'max_name_length': Spec(256, 'longest accepted frame id, characters', 1, 65_536),
+    'max_name_length': parameters.NAME_LENGTH,
 }
 
 

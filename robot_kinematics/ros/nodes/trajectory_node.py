@@ -40,9 +40,8 @@ PARAMETERS = {
     'fastest': Spec(False, 'run at the highest peak speed within torque_limits (peak_speed is '
                            'then unused)'),
     'max_samples': Spec(MAX_SAMPLES, 'largest accepted number of samples of the move', 2,
-                        10_000_000),
-    'max_name_length': Spec(256, 'longest accepted frame id or joint name, characters', 1,
-                            65_536),
+                        MAX_SAMPLES),
+    'max_name_length': parameters.NAME_LENGTH,
 }
 
 
@@ -84,7 +83,7 @@ class TrajectoryNode(Node):
         self._arm = arm
         try:
             built = build_move(parameters.current_values(self, PARAMETERS), arm)
-        except ValueError as error:
+        except Exception as error:  # any failure to build keeps the last move and the node
             self.get_logger().warning(f'the new arm has no valid move for these parameters, '
                                       f'the last trajectory stays: {shorten(str(error), 300)}')
             return
