@@ -1,5 +1,5 @@
 # The project's commands; each sets up .venv (pinned) first when it is missing.
-.PHONY: run test bench bench-peers stress venv clean
+.PHONY: run test test-busy bench bench-peers stress venv clean
 
 venv:
 	@scripts/bootstrap
@@ -9,6 +9,10 @@ run: venv
 
 test: venv
 	@.venv/bin/python -m pytest
+
+# The same suite beside two CPU-bound processes: it must pass on a busy machine too.
+test-busy: venv
+	@scripts/test_busy
 
 # The peers the benchmarks compare with (bench/requirements.txt); never needed by the tests.
 bench-peers: venv

@@ -104,6 +104,9 @@ def _fk(args):
 def _ik(args):
     arm = SixLinkArm()
     q_from = _joints(args, 'joints', required=False)
+    if q_from is not None and (args.position, args.quaternion) != (None, None):
+        raise ValueError('give either --position and --quaternion or --joints / --joints-deg, '
+                         'not both')
     if q_from is not None:
         pose = forward_kinematics(arm.chain, q_from)
     elif args.position is not None and args.quaternion is not None:
@@ -184,7 +187,13 @@ def _urdf(args):
 
 def _figures(args):
     from robot_kinematics import figures
-    written = figures.write_all(args.out)
+    if not args.out:
+        raise ValueError('--out needs a folder')
+    try:
+        written = figures.write_all(args.out)
+    except OSError as error:
+        raise ValueError(f'cannot write the figures into {args.out[:200]!r}: '
+                         f'{error.strerror or error}') from None
     return '\n'.join(str(path) for path in written)
 
 
@@ -265,7 +274,7 @@ def build_parser() -> argparse.ArgumentParser:
     echo = ros_commands.add_parser('echo-torques', help='print joint_torques as a table')
     echo.add_argument('--joint', type=int, choices=(1, 2, 3), default=2)
     echo.add_argument('--count', type=int, default=0, help='stop after this many (0: never)')
-    ros_commands.add_parser('up', help='run the three nodes in one process; ROS arguments '
+    ros_commands.add_parser('up', help='run the four nodes in one process; ROS arguments '
                             'follow --ros-args, e.g. --ros-args --params-file FILE')
     for sub in (solve, echo):
         sub.add_argument('--timeout', type=_seconds, default=10.0,
@@ -278,17 +287,18 @@ def _ros(args):
     from robot_kinematics.ros import client as ros_client, commands
     try:
         if args.ros_command == 'solve':
-            result, status = commands.solve(args.position, args.quaternion, args.frame,
-                                            _joints(args, 'seed', required=False), args.timeout,
-                                            args.json)
+            result, message, status = commands.solve(
+                args.position, args.quaternion, args.frame,
+                _joints(args, 'seed', required=False), args.timeout, args.json)
         elif args.ros_command == 'echo-torques':
-            result, status = commands.echo_torques(args.joint, args.count, args.timeout, args.json)
+            result, message, status = commands.echo_torques(args.joint, args.count,
+                                                            args.timeout, args.json)
         else:  # the runner prints its own one-line errors
             sys.exit(commands.up(args.ros_arguments))
     except ros_client.Timeout as error:
         raise ValueError(str(error)) from None
     if status:
-        raise NoSolution(result['message'] if args.json else result.splitlines()[-1], result)
+        raise NoSolution(message, result)
     return result
 
 

@@ -7,13 +7,15 @@ Figs 6-8 and 10-12: joint rates and accelerations at 0.5 and 1.0 m/s; Figs 9
 and 13: joint 2's torque terms, and the same for joints 1 and 3 (the paper
 leaves them out); the four Table 1 solutions as stick figures; the tool path
 with the arm at a few instants; the torques of the fastest move within example
-torque limits. SI units on every axis; one colour per
-torque term in every figure. No pyplot: each figure is its own object, so
+torque limits. SI units on every axis; one colour and line style per
+torque term in every figure, a legend entry saying so where a term is zero, and one
+torque scale per joint at both speeds. No pyplot: each figure is its own object, so
 nothing here touches a display or global state.
 """
 
 import pathlib
 
+import matplotlib
 from matplotlib.figure import Figure
 import numpy as np
 
@@ -30,6 +32,12 @@ TERM_COLOURS = {'effective_inertia': 'tab:blue', 'coupling_inertia': 'tab:cyan',
                 'coriolis': 'tab:red', 'gravity': 'tab:green', 'total': 'black'}
 """The colour of each torque term, the same in every figure."""
 
+TERM_STYLES = {'effective_inertia': '-', 'coupling_inertia': (0, (6, 2)),
+               'actuator_inertia': (0, (1, 1.5)), 'centripetal': '-.',
+               'coriolis': (0, (3, 1, 1, 1, 1, 1)), 'gravity': '-', 'total': '-'}
+"""The line style of each term: terms that coincide (joint 3's effective and actuator
+inertia) stay visible one over the other."""
+
 JOINT_COLOURS = ('tab:blue', 'tab:orange', 'tab:green')
 
 RATE_FIGURES = {0.5: (6, 7, 8), 1.0: (10, 11, 12)}
@@ -43,6 +51,9 @@ INSTANTS = 5
 
 EXAMPLE_TORQUE_LIMITS = (100.0, 80.0, 40.0)
 """Joint torque limits of the fastest-move figure, N m (an example; the paper gives none)."""
+
+ZERO_TORQUE = 1e-12
+"""Largest |torque| of a term drawn as zero all along, N m."""
 
 PROFILE = 'quintic'
 ELBOW = 'up'
@@ -69,20 +80,42 @@ def rate_figure(move, joint: int, speed: float) -> Figure:
     return figure
 
 
-def torque_figure(move, terms, joint: int, speed: float) -> Figure:
-    """Plot each torque term of joint ``joint`` (0-based) and their total against time."""
+def torque_figure(move, terms, joint: int, speed: float, y_range=None) -> Figure:
+    """
+    Plot each torque term of joint ``joint`` (0-based) and their total against time.
+
+    A term that is zero all along is drawn at zero and says so in its legend
+    entry; ``y_range`` (N m) gives figures of one joint at several speeds one scale.
+    """
     figure = Figure(figsize=(8.0, 5.0), layout='constrained')
     axes = figure.subplots()
     for name in TERM_NAMES + ('total',):
-        values = terms.total if name == 'total' else getattr(terms, name)
-        axes.plot(move.time, values[:, joint], color=TERM_COLOURS[name],
-                  linewidth=2.0 if name == 'total' else 1.4, label=name.replace('_', ' '))
+        values = (terms.total if name == 'total' else getattr(terms, name))[:, joint]
+        label = name.replace('_', ' ')
+        if not np.abs(values).max() > ZERO_TORQUE:
+            label += f' (zero at joint {joint + 1} all along)'
+        axes.plot(move.time, values, color=TERM_COLOURS[name], linestyle=TERM_STYLES[name],
+                  linewidth=2.4 if name in ('total', 'actuator_inertia') else 1.4, label=label)
     axes.set_xlabel('time (s)')
     axes.set_ylabel('torque (N m)')
     axes.grid(True, alpha=0.3)
     axes.legend(loc='center left', bbox_to_anchor=(1.01, 0.5), fontsize='small')
-    axes.set_title(_title(f'Joint {joint + 1} torque terms', speed))
+    scale = ''
+    if y_range is not None:
+        axes.set_ylim(*y_range)
+        scale = ' (one scale at every speed)'
+    axes.set_title(_title(f'Joint {joint + 1} torque terms{scale}', speed))
     return figure
+
+
+def torque_ranges(breakdowns) -> list[tuple[float, float]]:
+    """The torque range of each joint over several breakdowns, N m, with a margin."""
+    low = np.min([np.min([getattr(t, n).min(axis=0) for n in TERM_NAMES + ('total',)], axis=0)
+                  for t in breakdowns], axis=0)
+    high = np.max([np.max([getattr(t, n).max(axis=0) for n in TERM_NAMES + ('total',)], axis=0)
+                   for t in breakdowns], axis=0)
+    margin = 0.05 * np.maximum(high - low, 1e-9)
+    return [(float(a - m), float(b + m)) for a, b, m in zip(low, high, margin)]
 
 
 def _equal_axes(axes, points: np.ndarray) -> None:
@@ -131,11 +164,10 @@ def path_figure(move, arm: ThreeLinkArm, speed: float) -> Figure:
     picks = np.linspace(0, len(move.time) - 1, INSTANTS).round().astype(int)
     arms = joint_positions(arm, move.q[picks])
     axes.plot(*move.position.T, color='tab:orange', linewidth=2.0, label='tool path')
-    for k, points in zip(picks, arms):
-        axes.plot(*points.T, '-o', color='tab:blue', alpha=0.35 + 0.65 * k / picks[-1],
-                  markersize=3)
-    axes.plot([], [], '-o', color='tab:blue', label=f'arm at t = '
-              f'{", ".join(f"{move.time[k]:.2f}" for k in picks)} s')
+    colours = matplotlib.colormaps['viridis'](np.linspace(0.0, 0.9, len(picks)))
+    for k, points, colour in zip(picks, arms, colours):
+        axes.plot(*points.T, '-o', color=colour, markersize=3,
+                  label=f'arm at t = {move.time[k]:.2f} s')
     _equal_axes(axes, np.concatenate([arms.reshape(-1, 3), move.position]))
     axes.legend(loc='upper left', fontsize='small')
     axes.set_title(_title('The straight-line move of the 3-link arm', speed))
@@ -169,9 +201,12 @@ def speed_limit_figure(arm: ThreeLinkArm, limits=EXAMPLE_TORQUE_LIMITS) -> Figur
 def build_all(arm: ThreeLinkArm = ThreeLinkArm(), six_link: SixLinkArm = SixLinkArm()) -> dict:
     """Draw every figure; return ``{file name: Figure}``."""
     figures = {}
+    moves = {speed: paper.line_move(arm, speed, PROFILE, ELBOW) for speed in paper.PEAK_SPEEDS}
+    breakdowns = {speed: joint_torque_terms(arm, move.q, move.qd, move.qdd)
+                  for speed, move in moves.items()}
+    y_ranges = torque_ranges(breakdowns.values())
     for speed in paper.PEAK_SPEEDS:
-        move = paper.line_move(arm, speed, PROFILE, ELBOW)
-        terms = joint_torque_terms(arm, move.q, move.qd, move.qdd)
+        move, terms = moves[speed], breakdowns[speed]
         tag = f'{speed:.1f}mps'
         for joint, number in enumerate(RATE_FIGURES[speed]):
             figures[f'fig{number:02d}_joint{joint + 1}_rates_{tag}.png'] = rate_figure(
@@ -179,7 +214,7 @@ def build_all(arm: ThreeLinkArm = ThreeLinkArm(), six_link: SixLinkArm = SixLink
         for joint in range(3):
             name = (f'fig{TORQUE_FIGURES[speed]:02d}_joint2_torques_{tag}.png' if joint == 1
                     else f'joint{joint + 1}_torques_{tag}.png')
-            figures[name] = torque_figure(move, terms, joint, speed)
+            figures[name] = torque_figure(move, terms, joint, speed, y_ranges[joint])
         if speed == paper.PEAK_SPEEDS[0]:
             figures['tool_path.png'] = path_figure(move, arm, speed)
     figures['table1_solutions.png'] = table1_figure(six_link)

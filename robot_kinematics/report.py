@@ -17,9 +17,15 @@ from robot_kinematics.core.models import SixLinkArm
 PEAK_TERMS = tuple(TERM_NAMES) + ('total',)
 
 
+def _number(form: str, value: float) -> str:
+    """Format ``value``; a value that rounds to zero is shown without a sign."""
+    text = form.format(value)
+    return text[1:] if text.startswith('-') and not text.strip('-0.') else text
+
+
 def table(header: list[str], rows: list[list], floats: str = '{:.6f}') -> str:
     """Columns right-aligned to their widest cell, the first one left-aligned."""
-    cells = [header] + [[floats.format(v) if isinstance(v, float) else str(v) for v in row]
+    cells = [header] + [[_number(floats, v) if isinstance(v, float) else str(v) for v in row]
                         for row in rows]
     widths = [max(len(row[i]) for row in cells) for i in range(len(header))]
     return '\n'.join('  '.join([row[0].ljust(widths[0])]

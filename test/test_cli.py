@@ -157,3 +157,29 @@ def test_max_speed_with_limits_gravity_breaks_exits_2_in_one_line():
     done = run('max-speed', '--torque-limits', '100', '40', '40')
     assert done.returncode == 2 and 'gravity alone needs' in done.stderr
     assert len(done.stderr.splitlines()) == 1
+
+
+@pytest.mark.parametrize('args, words', [
+    (('figures', '--out', '/etc/hostname'), 'cannot write the figures into'),
+    (('figures', '--out', '/dev/null/x'), 'cannot write the figures into'),
+    (('figures', '--out', ''), '--out needs a folder'),
+    (('ik', '--position', '0.5', '0', '0.3', '--quaternion', '0', '0', '0', '1',
+      '--joints', '0', '0', '0', '0', '0', '0'), 'not both'),
+    (('trajectory', '--speed', '1e9'), 'at a peak speed of 1e+09 m/s the move lasts'),
+    (('max-speed', '--torque-limits', '1e308', '1e308', '1e308'), 'at most 1e+09 N m'),
+])
+def test_bad_command_lines_give_one_line_on_stderr_and_status_2(args, words):
+    """Issue 15.12: tracebacks, a silently ignored pose, a misnamed cause, NumPy warnings."""
+    done = run(*args)
+    assert done.returncode == 2 and done.stdout == ''
+    assert len(done.stderr.splitlines()) == 1 and words in done.stderr, done.stderr
+
+
+def test_tables_show_no_negative_zero():
+    done = run('trajectory', '--period', '0.0019')
+    assert done.returncode == 0 and '-0.0000 ' not in done.stdout + ' '
+    assert ' -0.0000\n' not in done.stdout and '0.0000' in done.stdout
+
+
+def test_the_help_of_ros_up_counts_the_four_nodes():
+    assert 'run the four nodes' in run('ros', '--help').stdout

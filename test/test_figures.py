@@ -75,7 +75,7 @@ def test_torque_curves_are_the_core_breakdown_in_one_colour_per_term(drawn):
             name = (f'fig{figures.TORQUE_FIGURES[speed]:02d}_joint2_torques_{speed:.1f}mps.png'
                     if joint == 1 else f'joint{joint + 1}_torques_{speed:.1f}mps.png')
             (axes,) = drawn[name].axes
-            lines = {line.get_label(): line for line in axes.lines}
+            lines = {line.get_label().split(' (')[0]: line for line in axes.lines}
             for term in TERM_NAMES + ('total',):
                 line = lines[term.replace('_', ' ')]
                 values = terms.total if term == 'total' else getattr(terms, term)
@@ -89,7 +89,8 @@ def test_joint2_gravity_dominates_at_half_speed_and_inertia_grows_fourfold(drawn
     for speed in paper.PEAK_SPEEDS:
         name = f'fig{figures.TORQUE_FIGURES[speed]:02d}_joint2_torques_{speed:.1f}mps.png'
         (axes,) = drawn[name].axes
-        peaks[speed] = {line.get_label(): np.abs(line.get_ydata()).max() for line in axes.lines}
+        peaks[speed] = {line.get_label().split(' (')[0]: np.abs(line.get_ydata()).max()
+                        for line in axes.lines}
     slow, fast = peaks[0.5], peaks[1.0]
     assert slow['gravity'] > 5 * max(v for k, v in slow.items() if k not in ('gravity', 'total'))
     assert fast['effective inertia'] / slow['effective inertia'] == pytest.approx(4.0, rel=1e-9)
@@ -134,3 +135,27 @@ def test_the_arm_tips_lie_on_the_straight_tool_path(drawn):
         offset = points[-1] - start
         assert np.linalg.norm(offset - (offset @ direction) * direction) < 1e-12
         np.testing.assert_allclose(points[0], [0.0, 0.0, 0.0], atol=1e-15)
+
+
+def test_a_term_that_is_zero_says_so_and_both_speeds_share_a_scale(drawn):
+    """Issue 15.14: zero terms hid behind each other; figs 9 and 13 had different scales."""
+    for speed, _, terms in moves():
+        (axes,) = drawn[f'joint1_torques_{speed:.1f}mps.png'].axes
+        for line in axes.lines:
+            zero = not np.abs(line.get_ydata()).max() > figures.ZERO_TORQUE
+            assert zero == line.get_label().endswith('(zero at joint 1 all along)'), line
+        assert {line.get_label().split(' (')[0] for line in axes.lines
+                if 'zero' in line.get_label()} == {'coupling inertia', 'centripetal', 'gravity'}
+    slow, fast = (drawn[f'fig{number:02d}_joint2_torques_{speed:.1f}mps.png'].axes[0]
+                  for speed, number in figures.TORQUE_FIGURES.items())
+    assert slow.get_ylim() == fast.get_ylim()
+    (axes,) = drawn['joint3_torques_1.0mps.png'].axes
+    styles = {line.get_label(): line.get_linestyle() for line in axes.lines}
+    assert styles['effective inertia'] != styles['actuator inertia']
+
+
+def test_each_arm_pose_on_the_tool_path_has_its_own_colour_and_time(drawn):
+    (axes,) = drawn['tool_path.png'].axes
+    arms = axes.lines[1:]
+    assert len({tuple(line.get_color()) for line in arms}) == figures.INSTANTS
+    assert all(line.get_label().startswith('arm at t = ') for line in arms)

@@ -51,6 +51,8 @@ def test_ros_solve_reports_a_refusal_with_its_reason(all_in_one):
                '1', '--frame', 'world', '--timeout', '30', env=all_in_one)
     assert done.returncode == 1
     assert "frame 'world'" in done.stderr and 'Traceback' not in done.stderr
+    # Issue 15.12: the reason went to stdout and stderr; errors go to stderr only, one line.
+    assert done.stdout == '' and len(done.stderr.splitlines()) == 1
 
 
 def test_ros_echo_torques_prints_rows(client_node, all_in_one):
@@ -111,10 +113,21 @@ def test_ros_solve_without_a_service_times_out_cleanly(ros_domain):
     assert 'not available' in done.stderr and len(done.stderr.splitlines()) == 1
 
 
+def test_ros_echo_torques_without_a_stream_says_what_it_printed(ros_domain):
+    """Issue 15.12: the timeout said it waited for 1 message and counted from the start."""
+    env = processes.isolated_environment((ros_domain + 50) % 100 + 1)
+    done = run('ros', 'echo-torques', '--count', '3', '--timeout', '1', '--json', env=env)
+    assert done.returncode == 2 and done.stdout == ''
+    assert len(done.stderr.splitlines()) == 1 and '(0 of 3 printed)' in done.stderr
+
+
 def test_the_demo_runs_the_experiment_over_dds_and_writes_the_figures(ros_domain, tmp_path):
-    done = run('demo', env=processes.isolated_environment(ros_domain), timeout=180,
-               cwd=tmp_path)
+    env = processes.isolated_environment(ros_domain)
+    (tmp_path / 'temp').mkdir()
+    env['TMPDIR'] = str(tmp_path / 'temp')
+    done = run('demo', env=env, timeout=180, cwd=tmp_path)
     assert done.returncode == 0, done.stdout + done.stderr
+    assert list((tmp_path / 'temp').iterdir()) == []  # issue 15.12: no log folder left behind
     named = done.stdout.splitlines()[-1].split(': ')[-1]
     assert named == str(tmp_path / 'figures')
     assert len(list((tmp_path / 'figures').glob('*.png'))) == 15

@@ -63,6 +63,10 @@ class SpeedLimit:
     torque: float
 
 
+MAX_TORQUE = 1e9
+"""Largest accepted torque limit, N m: beyond any actuator, and the speed stays finite."""
+
+
 def max_peak_speed(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
                    torque_limits: npt.ArrayLike, profile: str = 'quintic', elbow: str = 'up',
                    samples: int = SAMPLES) -> SpeedLimit:
@@ -91,8 +95,9 @@ def max_peak_speed(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
 
     """
     limits = finite_array(torque_limits, 'torque_limits', (3,))
-    if not (limits > 0.0).all():
-        raise ValueError(f'torque_limits must be three torques > 0 N m, got {limits.tolist()}')
+    if not ((limits > 0.0) & (limits <= MAX_TORQUE)).all():
+        raise ValueError(f'torque_limits must be three torques > 0 and at most {MAX_TORQUE:g} '
+                         f'N m, got {limits.tolist()}')
     if not (isinstance(samples, (int, np.integer)) and 2 <= samples < MAX_SAMPLES):
         raise ValueError(f'samples must be an integer in [2, {MAX_SAMPLES}), got {samples}')
     duration = move_duration(start, end, REFERENCE_SPEED, profile)

@@ -14,6 +14,8 @@ normalised time ``tau = t / T``: ``s = L sigma(tau)``, so the duration is
 
 from dataclasses import dataclass
 
+import math
+
 import numpy as np
 import numpy.typing as npt
 
@@ -139,11 +141,14 @@ def straight_line(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
 
     """
     start, end, length, duration = _segment(start, end, peak_speed, profile)
-    if not (np.isfinite(period) and 0.0 < period <= duration):
-        raise ValueError(f'period must be in (0, {duration:g}] s (the duration), got {period}')
+    if not (np.isfinite(period) and period > 0.0):
+        raise ValueError(f'period must be a finite time > 0 s, got {period}')
+    if period > duration:
+        raise ValueError(f'at a peak speed of {peak_speed:g} m/s the move lasts {duration:g} s, '
+                         f'less than one period ({period:g} s): lower peak_speed or period')
     if not duration / period < max_samples:
         raise ValueError(f'a move of {duration:g} s sampled every {period:g} s needs '
-                         f'{duration / period + 1:.4g} samples, more than max_samples '
+                         f'{math.ceil(duration / period) + 1} samples, more than max_samples '
                          f'({max_samples})')
     n_steps = int(np.ceil(duration / period - 1e-9))
     time = np.minimum(np.arange(n_steps + 1) * period, duration)

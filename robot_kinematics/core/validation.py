@@ -49,6 +49,8 @@ def preview(value, limit: int = PREVIEW_LENGTH) -> str:
         shown = ', '.join(preview(item, limit) for item in value[:4])
         more = f', ... ({len(value)} in all)' if len(value) > 4 else ''
         return shorten(f'[{shown}{more}]', limit * 2)
+    if isinstance(value, str) and len(value) > limit:  # the count is of the text, not its repr
+        return f'{value[:limit]!r}... ({len(value)} characters)'
     return shorten(repr(value), limit)
 
 

@@ -192,6 +192,10 @@ class TorqueCollector:
 
     def wait_for(self, count: int, timeout: float = 10.0) -> list[JointTorques]:
         """Spin until ``count`` messages are in; return them."""
-        wait_until(self._node, lambda: len(self.messages) >= count, timeout,
-                   f'{count} joint_torques messages (have {len(self.messages)})')
+        try:
+            wait_until(self._node, lambda: len(self.messages) >= count, timeout,
+                       'joint_torques messages')
+        except Timeout:
+            raise Timeout(f'timed out after {timeout:g} s waiting for {count} joint_torques '
+                          f'messages (have {len(self.messages)})') from None
         return self.messages[:count]

@@ -23,7 +23,7 @@ from robot_kinematics.ros.nodes.trajectory_node import TrajectoryNode
 
 
 def solve(position, quaternion, frame_id: str, seed, timeout: float, as_json: bool):
-    """Call ``solve_ik``; return the CLI result (a table or a dict) and the exit status."""
+    """Call ``solve_ik``; return the CLI result (a table, a dict or None), message and status."""
     rclpy.init()
     node = rclpy.create_node('robot_kinematics_solve')
     try:
@@ -37,10 +37,10 @@ def solve(position, quaternion, frame_id: str, seed, timeout: float, as_json: bo
     nearest = response.nearest if response.nearest >= 0 else None
     result = {'success': response.success, 'error_code': response.error_code,
               'message': response.message, 'solutions': records, 'nearest': nearest}
-    if not as_json:
-        result = (report.solutions_table(records, nearest) if records else '') + (
-            f'\n{response.message}' if records else response.message)
-    return result, 0 if response.success else 1
+    if not as_json:  # a refusal's reason goes to stderr alone (the caller prints it)
+        table = report.solutions_table(records, nearest) if records else None
+        result = (f'{table}\n{response.message}' if response.success else table)
+    return result, response.message, 0 if response.success else 1
 
 
 def echo_torques(joint: int, count: int, timeout: float, as_json: bool):
@@ -55,7 +55,14 @@ def echo_torques(joint: int, count: int, timeout: float, as_json: bool):
             print(f'joint {joint} torque terms on joint_torques')
             print(report.table(header, []))
         while count <= 0 or shown < count:
-            collector.wait_for(1, timeout)
+            try:
+                collector.wait_for(1, timeout)
+            except ros_client.Timeout:
+                wanted = f' of {count}' if count > 0 else ''
+                raise ros_client.Timeout(
+                    f'no joint_torques for {timeout:g} s ({shown}{wanted} printed): the '
+                    f'dynamics node plays each trajectory once (set its loop_playback, or a '
+                    f'trajectory_node parameter, for another)') from None
             message = collector.messages.pop(0)  # printed messages are not kept
             shown += 1
             stamp = seconds_from_time(message.header.stamp)
@@ -73,7 +80,7 @@ def echo_torques(joint: int, count: int, timeout: float, as_json: bool):
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
-    return None, 0
+    return None, None, 0
 
 
 def up(ros_arguments) -> int:

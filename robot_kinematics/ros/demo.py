@@ -15,6 +15,8 @@ working directory unless told otherwise), naming the folder at the end.
 
 import os
 import pathlib
+import shutil
+import sys
 import tempfile
 
 import rclpy
@@ -53,19 +55,21 @@ def run(domain_id: int | None = None, figures_folder='figures') -> int:
         print()
         print(report.torque_peaks_text(summary, settings['profile'], settings['elbow']))
         print(f'(through DDS on ROS domain {domain_id}: solve_ik, joint_trajectory and '
-              f'joint_torque_profile, {sum(s["points"] for s in summary)} points; logs in '
-              f'{logs})')
+              f'joint_torque_profile, {sum(s["points"] for s in summary)} points)')
         written = figures.write_all(figures_folder)
         print(f"\nThe paper's figures, {len(written)} PNG files: {figures_folder.resolve()}")
-        return 0
+        status = 0
     except ros_client.Timeout as error:
-        print(f'robot-kinematics demo: error: {error} (node logs in {logs})')
-        return 1
+        print(f'robot-kinematics demo: error: {error} (node logs in {logs})', file=sys.stderr)
+        status = 1
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
         for process in started:
             processes.stop(process)
+    if status == 0:  # the logs are kept only to explain a failure
+        shutil.rmtree(logs, ignore_errors=True)
+    return status
 
 
 def solve_table1(node) -> list[dict]:

@@ -192,8 +192,12 @@ class DynamicsNode(Node):
         return {'frame_id': frame_id, 'start': start, 'time': time, 'q': q, 'qd': qd,
                 'qdd': qdd}
 
-    def _breakdown(self, move: dict) -> None:
-        """Publish the torque profile of ``move`` and start playing back its stream."""
+    def _breakdown(self, move: dict, again: bool = False) -> None:
+        """
+        Publish the torque profile of ``move`` and start playing back its stream.
+
+        ``again`` marks a looped replay, which is not logged each time.
+        """
         model = self._model
         arm, rate = model['arm'], model['playback_rate']
         time, start = move['time'], move['start']
@@ -220,8 +224,9 @@ class DynamicsNode(Node):
         self._playback = {'frame_id': move['frame_id'], 'names': names,
                           'rows': conversions.torque_rows(terms),
                           'positions': move['q'].tolist(), 'velocities': move['qd'].tolist(),
-                          'stamps': stamps, 'due': due, 'next': 0}
-        self.get_logger().info(f'publishing the torques of a {len(time)}-point trajectory')
+                          'stamps': stamps, 'due': due, 'next': 0, 'again': again}
+        if not again:
+            self.get_logger().info(f'publishing the torques of a {len(time)}-point trajectory')
         self._timer.timer_period_ns = TICK_NS[0]
         self._timer.reset()
         self._play()  # what is due already goes out now, even while a simulated clock stands
@@ -253,11 +258,13 @@ class DynamicsNode(Node):
             self._playback = None  # release the arrays
             if count >= LARGE:
                 self._release_timer.reset()
-            self.get_logger().info(f'played back the torques of a {count}-point trajectory')
+            if not playback['again']:
+                self.get_logger().info(f'played back the torques of a {count}-point trajectory')
             if (self._model['loop_playback'] and self._model['playback_rate'] > 0.0
                     and self._last_move is not None):
                 now = self.get_clock().now().nanoseconds
-                self._guarded(self._breakdown, {**self._last_move, 'start': now})
+                self._guarded(lambda move: self._breakdown(move, again=True),
+                              {**self._last_move, 'start': now})
         elif due is not None:
             wait = int(due[playback['next']]) - now
             self._timer.timer_period_ns = min(max(wait, TICK_NS[0]), TICK_NS[1])
