@@ -109,7 +109,7 @@ def torque_figure(move, terms, joint: int, speed: float, y_range=None) -> Figure
 
 
 def torque_ranges(breakdowns) -> list[tuple[float, float]]:
-    """The torque range of each joint over several breakdowns, N m, with a margin."""
+    """Find the torque range of each joint over several breakdowns, N m, with a margin."""
     low = np.min([np.min([getattr(t, n).min(axis=0) for n in TERM_NAMES + ('total',)], axis=0)
                   for t in breakdowns], axis=0)
     high = np.max([np.max([getattr(t, n).max(axis=0) for n in TERM_NAMES + ('total',)], axis=0)
