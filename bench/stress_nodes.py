@@ -174,6 +174,24 @@ def oversized(node, table, process):
     node.destroy_publisher(publisher)
 
 
+def largest_move(node, table, process, dynamics):
+    """The longest move ``max_samples`` allows, through trajectory_node and dynamics_node."""
+    from robot_kinematics import paper
+    from robot_kinematics.core.trajectory import MAX_SAMPLES, move_duration
+    from robot_kinematics.ros import client as ros_client
+    profiles = ros_client.ProfileCollector(node)
+    duration = move_duration(paper.LINE_START, paper.LINE_END, 0.5, 'quintic')
+    samples = MAX_SAMPLES - 1
+    result = ros_client.set_parameters_atomically(node, 'trajectory_node', {
+        'peak_speed': 0.5, 'profile': 'quintic', 'period': duration / (samples - 1)}, 60.0)
+    ros_client.wait_until(node, lambda: any(len(p.time_from_start) == samples
+                                            for p in profiles.profiles), 180.0,
+                          f'the {samples}-point profile')
+    table.add(f'move of {samples:,} samples (max_samples): trajectory_node', process, 1,
+              int(result.successful), 0, 0)
+    table.add(f'move of {samples:,} samples (max_samples): dynamics_node', dynamics, 1, 1, 0, 0)
+
+
 def concurrent_clients(table, process, env):
     """``CONCURRENT_CLIENTS`` processes, each calling one at a time for a while."""
     import subprocess
@@ -219,7 +237,8 @@ def main():
     logs = {}
     started = {}
     for name, arguments in (('ik_service_node', ()),
-                            ('dynamics_node', ('-p', 'playback_rate:=0.0'))):
+                            ('dynamics_node', ('-p', 'playback_rate:=0.0')),
+                            ('trajectory_node', ())):
         logs[name] = f'/tmp/stress_{name}_{os.getpid()}.log'
         started[name] = processes.start_node(name, arguments, env, open(logs[name], 'w'))
         started[name].log_path = pathlib.Path(logs[name])
@@ -231,6 +250,7 @@ def main():
         fuzz_ik(node, table, started['ik_service_node'], rng)
         bad_trajectories(node, table, started['dynamics_node'])
         oversized(node, table, started['dynamics_node'])
+        largest_move(node, table, started['trajectory_node'], started['dynamics_node'])
         concurrent_clients(table, started['ik_service_node'], env)
     finally:
         node.destroy_node()

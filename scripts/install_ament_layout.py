@@ -31,11 +31,12 @@ NODES = ('ik_service_node', 'trajectory_node', 'dynamics_node', 'description_nod
 COMMANDS = ('robot-kinematics',)
 
 LAUNCHER = """#!{python} -S
-# Written by scripts/install_ament_layout.py: {name} of robot_kinematics.
-import os
-import signal
-for number in (signal.SIGINT, signal.SIGTERM):
-    signal.signal(number, lambda number, frame: os._exit(0))
+# Written by scripts/install_ament_layout.py: {name} of robot_kinematics. The first lines use
+# built-in modules only, so that SIGINT and SIGTERM end the process quietly from the start.
+import _signal
+import posix
+for number in (_signal.SIGINT, _signal.SIGTERM):
+    _signal.signal(number, lambda number, frame: posix._exit(0))
 import site
 site.main()
 from robot_kinematics.ros.entry import run
