@@ -175,7 +175,7 @@ def oversized(node, table, process):
 
 
 def largest_move(node, table, process, dynamics):
-    """The longest move ``max_samples`` allows, through trajectory_node and dynamics_node."""
+    """Run the longest move ``max_samples`` allows through trajectory_node and dynamics_node."""
     from robot_kinematics import paper
     from robot_kinematics.core.trajectory import MAX_SAMPLES, move_duration
     from robot_kinematics.ros import client as ros_client

@@ -201,8 +201,8 @@ def test_a_second_node_of_the_same_name_is_warned_about(client_node, ros_domain,
 
 
 @pytest.mark.parametrize('stop_signal', [signal.SIGTERM, signal.SIGINT])
-def test_a_signal_during_a_long_burst_stops_it_midway(client_node, ros_domain,
-                                                               tmp_path, stop_signal):
+def test_a_signal_during_a_long_burst_stops_it_midway(client_node, ros_domain, tmp_path,
+                                                      stop_signal):
     """100,000 points published at once (playback_rate 0): SIGTERM or Ctrl-C ends it midway."""
     from robot_kinematics.ros.conversions import duration_from_seconds
     from robot_kinematics.ros.qos import VOLATILE
