@@ -20,6 +20,7 @@ setup(
         (share + '/launch', glob('launch/*.py')),
         (share + '/msg_examples', glob('msg_examples/*.yaml')),
         (share + '/urdf', glob('urdf/*.urdf')),
+        (share + '/urdf/robots', glob('urdf/robots/*.urdf')),
         (share + '/rviz', glob('rviz/*.rviz')),
     ],
     install_requires=['setuptools'],

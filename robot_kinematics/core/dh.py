@@ -21,6 +21,7 @@ import numpy as np
 import numpy.typing as npt
 
 from robot_kinematics.core.backend import ARRAY
+from robot_kinematics.core.chain import chain_forward_kinematics, SerialChain
 from robot_kinematics.core.validation import batch, finite_array
 
 
@@ -77,8 +78,9 @@ def forward_kinematics(chain: DHChain, q: npt.ArrayLike) -> np.ndarray:
 
     Parameters
     ----------
-    chain : DHChain
-        The DH table.
+    chain : DHChain or SerialChain
+        The DH table, or a chain read from a URDF
+        (:func:`~robot_kinematics.core.chain.chain_forward_kinematics`).
     q : array_like, shape (..., n_joints)
         Joint angles in radians.
 
@@ -88,6 +90,8 @@ def forward_kinematics(chain: DHChain, q: npt.ArrayLike) -> np.ndarray:
         Homogeneous transforms from the tool frame to the base frame.
 
     """
+    if isinstance(chain, SerialChain):
+        return chain_forward_kinematics(chain, q)
     q_rad, lead = batch(finite_array(q, 'q', (chain.n_joints,)), 1)
     x_axis, y_axis, z_axis, position = compose(chain, np.ascontiguousarray(q_rad.T))
     pose = np.zeros((q_rad.shape[0], 4, 4))

@@ -134,8 +134,9 @@ def solve_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = True,
 
     Parameters
     ----------
-    arm : SixLinkArm
-        The arm's model.
+    arm : SixLinkArm or SerialChain
+        The arm's model; a 6-joint chain read from a URDF is solved by
+        :func:`~robot_kinematics.core.ik_chain.solve_chain_ik`.
     T_base_tool : array_like, shape (4, 4) or (..., 4, 4)
         Requested tool poses; the rotation must be orthonormal and right-handed.
     wrap : bool
@@ -165,6 +166,9 @@ def solve_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = True,
         :data:`POSITION_BOUND`, naming the first one.
 
     """
+    if not isinstance(arm, SixLinkArm):  # a chain read from a URDF
+        from robot_kinematics.core.ik_chain import solve_chain_ik
+        return solve_chain_ik(arm, T_base_tool, wrap, seed, tolerance)
     pose = finite_array(T_base_tool, 'T_base_tool', (4, 4))
     if seed is not None:
         seed = finite_array(seed, 'seed', (6,))

@@ -83,21 +83,40 @@ class _Link:
 def six_link_urdf(arm: SixLinkArm = SixLinkArm()) -> str:
     """Write the URDF of the 6-link arm, ``base_link`` to ``tool0`` equal to ``A_1 ... A_6``."""
     chain = arm.chain
+    return dh_urdf('six_link_arm', chain.d, chain.a, chain.alpha, arm.lower, arm.upper,
+                   joint_names=chain.joint_names)
+
+
+def dh_urdf(robot_name: str, d, a, alpha, lower, upper, offsets=None, joint_names=None) -> str:
+    r"""
+    Write the URDF of a standard-DH revolute arm: ``base_link`` to ``tool0`` is ``A_1 ... A_n``.
+
+    With ``A_i = R_z(q_i + o_i) T_z(d_i) T_x(a_i) R_x(alpha_i)``, joint ``i + 1``
+    sits at ``R_z(o_i) T_z(d_i) T_x(a_i) R_x(alpha_i)`` in joint ``i``'s frame,
+    which is the URDF origin ``xyz = (a_i cos o_i, a_i sin o_i, d_i)``,
+    ``rpy = (alpha_i, 0, o_i)``; ``tool0`` likewise after the last joint. A
+    joint with infinite limits is ``continuous``. Units: m, rad.
+    """
+    n = len(d)
+    offsets = (0.0,) * n if offsets is None else tuple(offsets)
+    joint_names = joint_names or tuple(f'joint_{i + 1}' for i in range(n))
+
+    def fixed_part(i):
+        return ((a[i] * math.cos(offsets[i]), a[i] * math.sin(offsets[i]), d[i]),
+                (alpha[i], 0.0, offsets[i]))
+
     links = [_Link('base_link')]
     joints = []
-    for i, name in enumerate(chain.joint_names):
-        d, a = chain.d[i], chain.a[i]
-        links.append(_Link(f'link_{i + 1}', ((0.0, 0.0, d), (a, 0.0, d))))
-        previous = (0.0, 0.0, 0.0) if i == 0 else (chain.a[i - 1], 0.0, chain.d[i - 1])
-        twist = 0.0 if i == 0 else chain.alpha[i - 1]
-        limited = arm.lower[i] > -math.inf or arm.upper[i] < math.inf
+    for i, name in enumerate(joint_names):
+        links.append(_Link(f'link_{i + 1}', ((0.0, 0.0, d[i]), fixed_part(i)[0])))
+        xyz, rpy = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0)) if i == 0 else fixed_part(i - 1)
+        limited = lower[i] > -math.inf or upper[i] < math.inf
         joints.append(_Joint(name, 'revolute' if limited else 'continuous', links[i].name,
-                             links[i + 1].name, previous, (twist, 0.0, 0.0),
-                             limits=(arm.lower[i], arm.upper[i]) if limited else None))
-    joints.append(_Joint('tool0_joint', 'fixed', links[-1].name, 'tool0',
-                         (chain.a[-1], 0.0, chain.d[-1]), (chain.alpha[-1], 0.0, 0.0)))
+                             links[i + 1].name, xyz, rpy,
+                             limits=(lower[i], upper[i]) if limited else None))
+    joints.append(_Joint('tool0_joint', 'fixed', links[-1].name, 'tool0', *fixed_part(n - 1)))
     links.append(_Link('tool0'))
-    return _write('six_link_arm', links, joints)
+    return _write(robot_name, links, joints)
 
 
 def three_link_urdf(arm: ThreeLinkArm = ThreeLinkArm()) -> str:
@@ -221,18 +240,12 @@ def _visual(element, xyz, shape: str, rpy=None, **size) -> None:
     ElementTree.SubElement(visual, 'material', name='link_grey')
 
 
-def three_link_from_urdf(text: str, max_length: int = MAX_DESCRIPTION_LENGTH) -> ThreeLinkArm:
+def parse_description(text: str, max_length: int = MAX_DESCRIPTION_LENGTH):
     """
-    Read the 3-link arm (lengths, masses, joint names, rotor inertias, gravity) from a URDF.
+    Parse URDF text into its ``<robot>`` element, refusing what no reader should take.
 
-    The URDF must have the structure of :func:`three_link_urdf` (link and
-    joint names, visuals and limits are free).
-
-    Raises
-    ------
-    ValueError
-        Naming the first element that differs from the paper's arm.
-
+    Raises ValueError for a text longer than ``max_length`` characters, a
+    DOCTYPE or entity declaration, malformed XML or another root element.
     """
     if not isinstance(text, str) or len(text) > max_length:
         size = len(text) if isinstance(text, str) else type(text).__name__
@@ -246,13 +259,30 @@ def three_link_from_urdf(text: str, max_length: int = MAX_DESCRIPTION_LENGTH) ->
         raise ValueError(f'the robot description is not XML: {error}') from None
     if robot.tag != 'robot':
         raise ValueError(f'the robot description must be a <robot>, got <{preview(robot.tag)}>')
+    return robot
+
+
+def three_link_from_urdf(text: str, max_length: int = MAX_DESCRIPTION_LENGTH) -> ThreeLinkArm:
+    """
+    Read the 3-link arm (lengths, masses, joint names, rotor inertias, gravity) from a URDF.
+
+    The URDF must have the structure of :func:`three_link_urdf` (link and
+    joint names, visuals and limits are free).
+
+    Raises
+    ------
+    ValueError
+        Naming the first element that differs from the paper's arm.
+
+    """
+    robot = parse_description(text, max_length)
     chain = _serial_chain(robot)
     kinds = [joint.get('type') for joint in chain]
     if len(chain) != 4 or not all(k in _MOVABLE for k in kinds[:3]) or kinds[3] != 'fixed':
         raise ValueError(f'the 3-link arm is three revolute joints and a fixed tool joint in '
                          f'one chain; this URDF has {preview(kinds)}')
-    lengths = (_vector(chain[1], 'origin', 'xyz')[2], _vector(chain[2], 'origin', 'xyz')[0],
-               _vector(chain[3], 'origin', 'xyz')[0])
+    lengths = (vector(chain[1], 'origin', 'xyz')[2], vector(chain[2], 'origin', 'xyz')[0],
+               vector(chain[3], 'origin', 'xyz')[0])
     links = {link.get('name'): link for link in robot.findall('link')}
     children = [links[joint.find('child').get('link')] for joint in chain[:3]]
     masses = tuple(_mass(link) for link in children)
@@ -265,7 +295,7 @@ def three_link_from_urdf(text: str, max_length: int = MAX_DESCRIPTION_LENGTH) ->
         for tag, attribute in (('origin', 'xyz'), ('origin', 'rpy'), ('axis', 'xyz')):
             if joint.get('type') != 'fixed' or tag == 'origin':
                 _compare(f'joint {joint.get("name")} {tag} {attribute}',
-                         _vector(joint, tag, attribute), _vector(wanted, tag, attribute))
+                         vector(joint, tag, attribute), vector(wanted, tag, attribute))
     for link, name in zip(children, ('link_1', 'link_2', 'link_3')):
         wanted = expected_links[name].find('inertial')
         inertial = link.find('inertial')
@@ -273,7 +303,7 @@ def three_link_from_urdf(text: str, max_length: int = MAX_DESCRIPTION_LENGTH) ->
             continue  # no inertial: a massless link, and the expected mass is 0 too
         for attribute in ('xyz', 'rpy'):
             _compare(f'link {link.get("name")} inertial origin {attribute}',
-                     _vector(inertial, 'origin', attribute), _vector(wanted, 'origin', attribute))
+                     vector(inertial, 'origin', attribute), vector(wanted, 'origin', attribute))
         _compare(f'link {link.get("name")} inertia (point mass)', _inertia(inertial), (0.0,) * 6)
     return read
 
@@ -310,7 +340,7 @@ def _serial_chain(robot) -> list:
     return chain
 
 
-def _vector(element, tag: str, attribute: str) -> tuple[float, ...]:
+def vector(element, tag: str, attribute: str) -> tuple[float, ...]:
     """Read ``<tag attribute="x y z">`` of ``element``, URDF's defaults when it is absent."""
     default = '1 0 0' if tag == 'axis' else '0 0 0'
     child = element.find(tag)

@@ -1,0 +1,416 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+r"""
+Closed-form IK of a 6R chain read from a URDF, chosen by the geometry of its axes.
+
+Units: m, rad. In the chain's product of exponentials (``core/chain.py``) the
+axes at ``q = 0`` are lines ``(omega_i, p_i)``. Two axes are *parallel* when
+``|omega_i x omega_j| < GEOMETRY_TOLERANCE`` and *intersect* when, not
+parallel, the distance between the lines is below it (m). The classes solved,
+each by Paden-Kahan subproblems (``core/subproblems.py``), eight solutions:
+
+``spherical_wrist_two_parallel`` (Puma 560, KUKA KR 6, ABB IRB 120, Fanuc):
+    axes 4, 5, 6 meet in the wrist centre ``c``, axes 2 and 3 are parallel (to
+    ``k``), axis 1 is not. Joints 2 and 3 keep ``k . c``, so theta1 solves
+    subproblem 4; theta3 keeps ``c``'s distance from axis 2 (subproblem 3),
+    theta2 turns it into place (subproblem 1); theta5 keeps ``omega_4 .
+    omega_6`` (subproblem 4), theta4 and theta6 turn into place (subproblem 1).
+``three_parallel_two_intersecting`` (UR3 to UR16e, the paper's arm):
+    axes 2, 3, 4 are parallel (to ``k``), axes 5 and 6 meet in ``c``, axis 1
+    is not parallel to ``k`` nor axis 5. theta1 from ``k . c`` (subproblem 4),
+    theta5 from ``k . R omega_6`` (subproblem 4), theta6 and the pitch
+    theta2 + theta3 + theta4 by subproblem 1, then the planar elbow
+    (subproblems 3 and 1) and theta4.
+
+A chain that is the paper's arm (:func:`as_paper_arm`) is solved by the
+paper's procedure (``core/ik6.py``): the same solutions in the same order.
+Every solution is checked by forward kinematics: it is valid only if it
+reproduces the pose within the tolerance and the joint limits (a continuous
+joint takes any 2 pi-equivalent). Another geometry is refused, naming what was
+found.
+"""
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+import numpy.typing as npt
+
+from robot_kinematics.core.angles import wrap_to_pi
+from robot_kinematics.core.chain import chain_forward_kinematics, rotations_about, SerialChain
+from robot_kinematics.core.dh import forward_kinematics
+from robot_kinematics.core.ik6 import _fit_limits, IKSolutions, IKStatus, POSITION_BOUND
+from robot_kinematics.core.ik6 import RIGIDITY_TOLERANCE, solve_ik
+from robot_kinematics.core.models import SixLinkArm
+from robot_kinematics.core.subproblems import rotation_between, rotations_to_distance
+from robot_kinematics.core.subproblems import rotations_to_height
+from robot_kinematics.core.validation import batch, finite_array, first_bad, SampleError
+
+GEOMETRY_TOLERANCE = 1e-9
+"""Largest ``|omega_i x omega_j|`` of parallel axes, and distance (m) of intersecting ones."""
+
+BRANCHES = ('a', 'b')
+
+
+@dataclass(frozen=True)
+class Geometry:
+    """What the axes of a chain are, and how its IK is solved."""
+
+    name: str
+    method: str
+    parallel: tuple[tuple[int, int], ...]
+    intersecting: tuple[tuple[int, int], ...]
+    configurations: tuple[str, ...] = ()
+
+    @property
+    def solvable(self) -> bool:
+        """Whether a closed form of this module solves the chain."""
+        return bool(self.configurations)
+
+
+def _lines(chain: SerialChain):
+    omega, points, home = chain.screw_axes
+    return omega, points, home
+
+
+def _parallel(omega, i, j) -> bool:
+    return float(np.linalg.norm(np.cross(omega[i], omega[j]))) < GEOMETRY_TOLERANCE
+
+
+def _meeting_point(omega, points, i, j):
+    """Find the point where lines i and j meet, or None."""
+    if _parallel(omega, i, j):
+        return None
+    normal = np.cross(omega[i], omega[j])
+    gap = points[j] - points[i]
+    if abs(float(gap @ normal)) / np.linalg.norm(normal) > GEOMETRY_TOLERANCE:
+        return None
+    # Closest point on line i to line j.
+    t = np.cross(gap, omega[j]) @ normal / (normal @ normal)
+    return points[i] + t * omega[i]
+
+
+@lru_cache(maxsize=64)
+def classify(chain: SerialChain) -> Geometry:
+    """Find the axes' parallels and intersections and the closed form that fits, if any."""
+    omega, points, _ = _lines(chain)
+    n = chain.n_joints
+    parallel = tuple((i, j) for i in range(n) for j in range(i + 1, n) if _parallel(omega, i, j))
+    intersecting = tuple((i, j) for i in range(n) for j in range(i + 1, n)
+                         if _meeting_point(omega, points, i, j) is not None)
+    labels = tuple(f'shoulder_{a}_elbow_{b}_wrist_{c}'
+                   for a in BRANCHES for b in BRANCHES for c in BRANCHES)
+    if n == 6 and _wrist_centre(omega, points) is not None and (1, 2) in parallel \
+            and (0, 1) not in parallel:
+        return Geometry('spherical_wrist_two_parallel',
+                        'closed form: subproblems 4, 3, 1, 4, 1, 1', parallel, intersecting,
+                        labels)
+    if n == 6 and {(1, 2), (2, 3)} <= set(parallel) and (4, 5) in intersecting \
+            and (0, 1) not in parallel and (1, 4) not in parallel:
+        return Geometry('three_parallel_two_intersecting',
+                        'closed form: subproblems 4, 4, 1, 1, 3, 1, 1', parallel, intersecting,
+                        labels)
+    name = 'general_6r' if n == 6 else f'{n}_joints'
+    return Geometry(name, 'none: no closed form of this geometry is implemented', parallel,
+                    intersecting)
+
+
+def _wrist_centre(omega, points):
+    """Find the point where axes 4, 5 and 6 meet, or None."""
+    first, second = _meeting_point(omega, points, 3, 4), _meeting_point(omega, points, 4, 5)
+    if first is None or second is None or np.linalg.norm(first - second) > GEOMETRY_TOLERANCE:
+        return None
+    return first
+
+
+def solve_chain_ik(chain: SerialChain, T_base_tip: npt.ArrayLike, wrap: bool = True,
+                   seed: npt.ArrayLike | None = None, tolerance: float = 1e-9) -> IKSolutions:
+    """
+    Solve all eight closed-form solutions of a 6R chain for one pose or a batch.
+
+    Parameters and returns as :func:`robot_kinematics.core.ik6.solve_ik`; the
+    solutions are in the order of :attr:`Geometry.configurations`. A status
+    flags singular solutions (valid), joint limits and poses out of reach.
+
+    Raises
+    ------
+    ValueError
+        For a chain whose geometry has no closed form here, a pose that is
+        not a rigid transform or lies beyond ``POSITION_BOUND``.
+
+    """
+    paper_arm = as_paper_arm(chain)
+    if paper_arm is not None:  # the paper's solver: its order, its four first
+        return solve_ik(paper_arm, T_base_tip, wrap, seed, tolerance)
+    geometry = classify(chain)
+    if not geometry.solvable:
+        raise ValueError(f'no closed-form IK for this chain: {geometry.name} (parallel axes '
+                         f'{_pairs(geometry.parallel)}, intersecting '
+                         f'{_pairs(geometry.intersecting)})')
+    pose = finite_array(T_base_tip, 'T_base_tool', (4, 4))
+    if seed is not None:
+        seed = finite_array(seed, 'seed', (6,))
+    poses, lead = batch(pose, 2)
+    _check_poses(poses)
+    solver = _SOLVERS[geometry.name]
+    # (M, 8, 6) angles, (M, 8) status codes of the construction, and where an angle was free
+    q, flags, free_wrist = solver(chain, poses)
+    position_error, orientation_error = _residuals(chain, q, poses)
+    singular = (free_wrist & ((position_error > tolerance)
+                              | (orientation_error > tolerance))).any(axis=1)
+    if singular.any():  # a free angle: the choice that reaches, where that is another
+        chosen, chosen_flags, _ = solver(chain, poses[singular], free=True)
+        errors = _residuals(chain, chosen, poses[singular])
+        better = np.maximum(*errors) < np.maximum(position_error[singular],
+                                                  orientation_error[singular])
+        for array, other in ((q, chosen), (flags, chosen_flags), (position_error, errors[0]),
+                             (orientation_error, errors[1])):
+            part = array[singular]
+            part[better] = other[better]
+            array[singular] = part
+    if wrap:
+        q = wrap_to_pi(q)
+    missed = (position_error > tolerance) | (orientation_error > tolerance)
+    status = np.where(missed, IKStatus.OUT_OF_REACH, flags).astype(np.int8)
+    shape = lead + (8,)
+    q = q.reshape(shape + (6,))
+    status = status.reshape(shape)
+    if chain.limited_joints:
+        _fit_limits(chain, q, status, seed)
+    return IKSolutions(q, status, position_error.reshape(shape), orientation_error.reshape(shape))
+
+
+@lru_cache(maxsize=64)
+def as_paper_arm(chain: SerialChain) -> SixLinkArm | None:
+    """
+    Find the paper's 6-link arm that ``chain`` is, or None.
+
+    Its lengths are read off the axes at ``q = 0`` (the shoulder height, the
+    distances between joints 2, 3, 4 and the wrist point, and the tool); the
+    chain is that arm when both give the same tool pose, to 1e-12 m, at
+    :data:`PAPER_CHECKS` random configurations.
+    """
+    if chain.n_joints != 6:
+        return None
+    omega, points, home = _lines(chain)
+    wrist = _meeting_point(omega, points, 4, 5)
+    if wrist is None:
+        return None
+    lengths = (points[1][2], np.linalg.norm(points[2] - points[1]),
+               np.linalg.norm(points[3] - points[2]), np.linalg.norm(wrist - points[3]),
+               np.linalg.norm(home[:3, 3] - wrist))
+    try:
+        arm = SixLinkArm(*map(float, lengths), joint_names=chain.joint_names,
+                         lower=chain.lower, upper=chain.upper)
+    except ValueError:
+        return None
+    q = np.random.default_rng(0).uniform(-np.pi, np.pi, (PAPER_CHECKS, 6))
+    gap = np.abs(chain_forward_kinematics(chain, q) - forward_kinematics(arm.chain, q)).max()
+    return arm if gap < 1e-12 else None
+
+
+PAPER_CHECKS = 16
+"""Configurations at which a chain and the paper's arm must agree to be taken for it."""
+
+
+def _residuals(chain, q, poses):
+    """Position (m) and rotation angle (rad) by which the solutions ``q`` miss their poses."""
+    fk = chain_forward_kinematics(chain, q)
+    position_error = np.linalg.norm(fk[..., :3, 3] - poses[:, None, :3, 3], axis=-1)
+    chord = np.linalg.norm(fk[..., :3, :3] - poses[:, None, :3, :3], axis=(-2, -1))
+    return position_error, 2.0 * np.arcsin(np.minimum(chord / (2.0 * np.sqrt(2.0)), 1.0))
+
+
+def _pairs(pairs) -> str:
+    return ', '.join(f'{i + 1}-{j + 1}' for i, j in pairs) or 'none'
+
+
+def _check_poses(poses: np.ndarray) -> None:
+    rotation = poses[:, :3, :3]
+    deviation = np.abs(rotation @ np.swapaxes(rotation, -1, -2) - np.eye(3)).max(axis=(-2, -1))
+    bad = ((deviation > RIGIDITY_TOLERANCE) | (np.linalg.det(rotation) < 0.0)
+           | (np.abs(poses[:, 3] - [0.0, 0.0, 0.0, 1.0]).max(axis=-1) > 0.0))
+    index = first_bad(bad)
+    if index is not None:
+        raise SampleError(index, f'pose {index} is not a rigid transform: its rotation must be '
+                          f'orthonormal and right-handed and its last row [0 0 0 1]')
+    index = first_bad(np.abs(poses[:, :3, 3]).max(axis=-1) > POSITION_BOUND)
+    if index is not None:
+        raise SampleError(index, f'pose {index} has a coordinate beyond {POSITION_BOUND:g} m')
+
+
+def _rotate(omega, point, angle, x):
+    """``e^{xi angle} x``: ``x`` turned by ``angle`` about the line through ``point``."""
+    return point + (rotations_about(omega, angle) @ (x - point)[..., None])[..., 0]
+
+
+def _turn(omega, angle, v):
+    return (rotations_about(omega, angle) @ v[..., None])[..., 0]
+
+
+def _status(shoulder, elbow, wrist, missed):
+    status = np.full(np.shape(shoulder), int(IKStatus.OK))
+    for code, applies in ((IKStatus.ELBOW_SINGULAR, elbow), (IKStatus.WRIST_SINGULAR, wrist),
+                          (IKStatus.SHOULDER_SINGULAR, shoulder),
+                          (IKStatus.OUT_OF_REACH, missed)):
+        status = np.maximum(status, int(code) * applies)
+    return status
+
+
+def _targets(chain, poses, point):
+    """Where ``point`` (base frame at ``q = 0``) goes at the pose: ``T home^-1 point``."""
+    _, _, home = _lines(chain)
+    in_tip = home[:3, :3].T @ (point - home[:3, 3])
+    return poses[:, :3, :3] @ in_tip + poses[:, :3, 3]
+
+
+def _wrist_rotation(chain, poses, first_three):
+    """``R4 R5 R6 = (R1 R2 R3)^T R_pose R_home^T`` for each row of ``first_three`` (.., 3)."""
+    omega, _, home = _lines(chain)
+    rotation = np.eye(3)
+    for j in range(3):
+        rotation = rotation @ rotations_about(omega[j], first_three[..., j])
+    return np.swapaxes(rotation, -1, -2) @ poses[:, None, :3, :3] @ home[:3, :3].T
+
+
+def _solve_spherical_wrist(chain, poses, free=False):
+    """Solve ``spherical_wrist_two_parallel`` for (M,) poses: (M, 8, 6) angles, (M, 8) flags."""
+    omega, points, _ = _lines(chain)
+    centre = _wrist_centre(omega, points)
+    k = omega[1]
+    target = _targets(chain, poses, centre)  # (M, 3)
+    m = len(poses)
+    q = np.zeros((m, 2, 2, 2, 6))
+    flags = np.zeros((m, 2, 2, 2), dtype=np.int64)
+    free_wrist = np.zeros((m, 2, 2, 2), dtype=bool)
+    # theta1: k . R(omega1, -theta1) (target - p1) = k . (centre - p1).
+    *minus_theta1, missed1, free1, _ = rotations_to_height(
+        np.broadcast_to(k, (m, 3)), np.broadcast_to(omega[0], (m, 3)), target - points[0],
+        np.full(m, k @ (centre - points[0])))
+    for a, negative in enumerate(minus_theta1):
+        theta1 = -negative
+        reached = _rotate(omega[0], points[0], negative, target)  # the centre, joint 1 undone
+        delta = np.linalg.norm(reached - points[1], axis=-1)
+        *theta3s, missed3, _, double3 = rotations_to_distance(
+            np.broadcast_to(omega[2], (m, 3)), np.broadcast_to(centre - points[2], (m, 3)),
+            np.broadcast_to(points[1] - points[2], (m, 3)), delta)
+        for b, theta3 in enumerate(theta3s):
+            elbow = _rotate(omega[2], points[2], theta3, np.broadcast_to(centre, (m, 3)))
+            theta2, _ = rotation_between(np.broadcast_to(k, (m, 3)), elbow - points[1],
+                                         reached - points[1])
+            wrist = _wrist_rotation(chain, poses, np.stack([theta1, theta2, theta3], -1)[:, None])
+            wrist = wrist[:, 0]
+            v = wrist @ omega[5]
+            *theta5s, missed5, _, _ = rotations_to_height(
+                np.broadcast_to(omega[3], (m, 3)), np.broadcast_to(omega[4], (m, 3)),
+                np.broadcast_to(omega[5], (m, 3)), v @ omega[3])
+            for c, theta5 in enumerate(theta5s):
+                turned = _turn(omega[4], theta5, np.broadcast_to(omega[5], (m, 3)))
+                theta4, wrist_free = rotation_between(np.broadcast_to(omega[3], (m, 3)), turned, v)
+                theta6 = _last_joint(omega, wrist, theta4, theta5)
+                q[:, a, b, c] = np.stack([theta1, theta2, theta3, theta4, theta5, theta6], -1)
+                flags[:, a, b, c] = _status(free1, double3, wrist_free,
+                                            (missed1 > 0) | (missed3 > 0) | (missed5 > 0))
+                free_wrist[:, a, b, c] = wrist_free
+    return q.reshape(m, 8, 6), flags.reshape(m, 8), free_wrist.reshape(m, 8)
+
+
+def _last_joint(omega, wrist, theta4, theta5):
+    """theta6 from ``R6 = (R4 R5)^T wrist``: a vector normal to axis 6, turned into place."""
+    normal = np.cross(omega[5], [1.0, 0.0, 0.0])
+    if np.linalg.norm(normal) < 0.5:
+        normal = np.cross(omega[5], [0.0, 1.0, 0.0])
+    normal = normal / np.linalg.norm(normal)
+    r45 = rotations_about(omega[3], theta4) @ rotations_about(omega[4], theta5)
+    goal = (np.swapaxes(r45, -1, -2) @ wrist @ normal[:, None])[..., 0]
+    theta6, _ = rotation_between(np.broadcast_to(omega[5], goal.shape), normal, goal)
+    return theta6
+
+
+def _solve_three_parallel(chain, poses, free=False):
+    """
+    Solve ``three_parallel_two_intersecting``: (M, 8, 6) angles, (M, 8) flags.
+
+    With axis 6 along ``k`` (theta5 at 0 or pi) theta6 and the pitch are one
+    freedom; ``free`` takes the pitch that puts joint 4 at mid-reach of the
+    elbow, where the construction would take theta6 = 0.
+    """
+    omega, points, home = _lines(chain)
+    centre = _meeting_point(omega, points, 4, 5)
+    k = omega[1]
+    target = _targets(chain, poses, centre)
+    m = len(poses)
+    q = np.zeros((m, 2, 2, 2, 6))
+    flags = np.zeros((m, 2, 2, 2), dtype=np.int64)
+    free_wrist = np.zeros((m, 2, 2, 2), dtype=bool)
+    kb = np.broadcast_to(k, (m, 3))
+    *minus_theta1, missed1, free1, _ = rotations_to_height(
+        kb, np.broadcast_to(omega[0], (m, 3)), target - points[0],
+        np.full(m, k @ (centre - points[0])))
+    for a, negative in enumerate(minus_theta1):
+        theta1 = -negative
+        reached = _rotate(omega[0], points[0], negative, target)  # the centre, joint 1 undone
+        # G = R1^T R_pose R_home^T = R(k, pitch) R5 R6.
+        g = (np.swapaxes(rotations_about(omega[0], theta1), -1, -2) @ poses[:, :3, :3]
+             @ home[:3, :3].T)
+        *theta5s, missed5, _, _ = rotations_to_height(
+            kb, np.broadcast_to(omega[4], (m, 3)), np.broadcast_to(omega[5], (m, 3)),
+            (g @ omega[5]) @ k)
+        for c, theta5 in enumerate(theta5s):
+            r5 = rotations_about(omega[4], theta5)
+            # R6^T R5^T k = G^T k, so R6 (G^T k) = R5^T k.
+            theta6, wrist_free = rotation_between(
+                np.broadcast_to(omega[5], (m, 3)), (np.swapaxes(g, -1, -2) @ k),
+                (np.swapaxes(r5, -1, -2) @ k))
+            r56 = r5 @ rotations_about(omega[5], theta6)
+            pitch_rotation = g @ np.swapaxes(r56, -1, -2)  # R(k, pitch)
+            if free:
+                pitch_rotation, theta6 = _mid_reach_pitch(omega, points, centre, reached, g, r5)
+            # e2 e3 e4 centre = reached, and R2 R3 R4 = R(k, pitch): joint 4's point goes to
+            joint4 = reached - (pitch_rotation @ (centre - points[3])[:, None])[..., 0]
+            delta = np.linalg.norm(joint4 - points[1], axis=-1)
+            *theta3s, missed3, _, double3 = rotations_to_distance(
+                np.broadcast_to(omega[2], (m, 3)), np.broadcast_to(points[3] - points[2], (m, 3)),
+                np.broadcast_to(points[1] - points[2], (m, 3)), delta)
+            for b, theta3 in enumerate(theta3s):
+                elbow = _rotate(omega[2], points[2], theta3, np.broadcast_to(points[3], (m, 3)))
+                theta2, _ = rotation_between(kb, elbow - points[1], joint4 - points[1])
+                r23 = rotations_about(omega[1], theta2) @ rotations_about(omega[2], theta3)
+                r4 = np.swapaxes(r23, -1, -2) @ pitch_rotation
+                normal = _normal_to(omega[3])
+                theta4, _ = rotation_between(np.broadcast_to(omega[3], (m, 3)),
+                                             np.broadcast_to(normal, (m, 3)),
+                                             (r4 @ normal[:, None])[..., 0])
+                q[:, a, b, c] = np.stack([theta1, theta2, theta3, theta4, theta5, theta6], -1)
+                flags[:, a, b, c] = _status(free1, double3, wrist_free,
+                                            (missed1 > 0) | (missed3 > 0) | (missed5 > 0))
+                free_wrist[:, a, b, c] = wrist_free
+    return q.reshape(m, 8, 6), flags.reshape(m, 8), free_wrist.reshape(m, 8)
+
+
+def _mid_reach_pitch(omega, points, centre, reached, g, r5):
+    """Find the pitch rotation ``R(k, pitch)`` putting joint 4 at mid-reach, and theta6."""
+    k = omega[1]
+    m = len(reached)
+    a = reached - points[1]
+    v = np.broadcast_to(centre - points[3], (m, 3))
+    mid = (np.sum((points[3] - points[2]) ** 2) + np.sum((points[1] - points[2]) ** 2))
+    pitch, *_ = rotations_to_height(a, np.broadcast_to(k, (m, 3)), v,
+                                    0.5 * (np.sum(a * a, -1) + np.sum(v * v, -1) - mid))
+    pitch_rotation = rotations_about(k, pitch)
+    r6 = np.swapaxes(r5, -1, -2) @ np.swapaxes(pitch_rotation, -1, -2) @ g
+    normal = _normal_to(omega[5])
+    theta6, _ = rotation_between(np.broadcast_to(omega[5], (m, 3)),
+                                 np.broadcast_to(normal, (m, 3)), (r6 @ normal[:, None])[..., 0])
+    return pitch_rotation, theta6
+
+
+def _normal_to(axis):
+    normal = np.cross(axis, [1.0, 0.0, 0.0])
+    if np.linalg.norm(normal) < 0.5:
+        normal = np.cross(axis, [0.0, 1.0, 0.0])
+    return normal / np.linalg.norm(normal)
+
+
+_SOLVERS = {'spherical_wrist_two_parallel': _solve_spherical_wrist,
+            'three_parallel_two_intersecting': _solve_three_parallel}

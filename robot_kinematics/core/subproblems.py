@@ -1,0 +1,82 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+r"""
+The Paden-Kahan subproblems the closed-form IK of any arm is built from, over batches.
+
+Units: rad; vectors are arrays of shape (..., 3), axes unit. With
+``R(k, theta) p = p_par + cos(theta) p_perp + sin(theta) k x p`` (Rodrigues):
+
+- :func:`rotation_between` (subproblem 1): ``theta`` that turns ``p`` onto ``q``
+  about ``k``, ``atan2(k . (p' x q'), p' . q')`` of their parts normal to ``k``;
+- :func:`rotations_to_height` (subproblem 4): both ``theta`` with
+  ``h . R(k, theta) p = d``, :math:`A \cos\theta + B \sin\theta = c`;
+- :func:`rotations_to_distance` (subproblem 3): both ``theta`` with
+  ``|R(k, theta) u - w| = delta``, subproblem 4 with ``h = w``.
+
+Where no angle solves a problem exactly, the nearest is returned and flagged;
+where every angle does (a free angle), 0 is returned and flagged. Elias and
+Wen's IK-Geo (2024) and Ostermeier, Külz and Althoff's EAIK (2025) decompose
+6R arms into the same subproblems.
+"""
+
+import numpy as np
+
+DEGENERATE = 1e-12
+"""Below this size (squared) a vector's part normal to an axis counts as zero."""
+
+
+def _dot(a, b):
+    return np.einsum('...i,...i->...', a, b)
+
+
+def rotation_between(k, p, q) -> tuple[np.ndarray, np.ndarray]:
+    """
+    Subproblem 1: the rotation about ``k`` that takes ``p`` nearest ``q``.
+
+    Returns ``(theta, free)``: ``free`` where ``p`` or ``q`` lies along ``k``
+    (every angle fits; ``theta`` is then 0).
+    """
+    p_perp = p - _dot(k, p)[..., None] * k
+    q_perp = q - _dot(k, q)[..., None] * k
+    sine, cosine = _dot(k, np.cross(p_perp, q_perp)), _dot(p_perp, q_perp)
+    free = (_dot(p_perp, p_perp) < DEGENERATE) | (_dot(q_perp, q_perp) < DEGENERATE)
+    return np.where(free, 0.0, np.arctan2(sine, cosine)), free
+
+
+def rotations_to_height(h, k, p, d):
+    r"""
+    Subproblem 4: both ``theta`` with ``h . R(k, theta) p = d``.
+
+    .. math:: A \cos\theta + B \sin\theta = c, \quad A = h \cdot p_\perp,
+              B = h \cdot (k \times p), \quad c = d - (h \cdot k)(k \cdot p)
+
+    so ``theta = atan2(B, A) +- acos(c / sqrt(A^2 + B^2))``. Returns
+    ``(theta_plus, theta_minus, missed, free, double)``: ``missed`` where
+    ``|c|`` exceeds the amplitude (the nearest angle is returned twice, and
+    ``missed`` holds by how much), ``free`` where the amplitude is zero, and
+    ``double`` where the two roots meet (within ``DEGENERATE`` of a tangency).
+    """
+    p_perp = p - _dot(k, p)[..., None] * k
+    a, b = _dot(h, p_perp), _dot(h, np.cross(k, p))
+    c = d - _dot(h, k) * _dot(k, p)
+    amplitude = np.hypot(a, b)
+    free = amplitude * amplitude < DEGENERATE
+    ratio = np.where(free, 0.0, c / np.where(free, 1.0, amplitude))
+    missed = np.where(free, np.abs(c), np.maximum(np.abs(c) - amplitude, 0.0))
+    offset = np.arccos(np.clip(ratio, -1.0, 1.0))
+    centre = np.where(free, 0.0, np.arctan2(b, a))
+    double = ~free & (np.abs(np.abs(ratio) - 1.0) < np.sqrt(DEGENERATE))
+    return centre + offset, centre - offset, missed, free, double
+
+
+def rotations_to_distance(k, u, w, delta):
+    """
+    Subproblem 3: both ``theta`` with ``|R(k, theta) u - w| = delta``.
+
+    ``u`` and ``w`` are taken from one point of the axis. By the law of
+    cosines this is ``w . R(k, theta) u = (|u|^2 + |w|^2 - delta^2) / 2``,
+    solved by :func:`rotations_to_height` (same returns; ``missed`` in the
+    units of that product, m^2).
+    """
+    d = 0.5 * (_dot(u, u) + _dot(w, w) - delta * delta)
+    return rotations_to_height(w, k, u, d)

@@ -1,0 +1,143 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Read the serial chain between two links of any URDF (a ``SerialChain``, ``core/chain.py``).
+
+Units: m, rad. The chain runs from ``base`` (default: the root link) to ``tip``
+(default: the one leaf link; with several, the caller must choose). Fixed joints
+on the way are folded into the next joint's origin or the tip; ``revolute``
+joints take their ``<limit lower upper>``, ``continuous`` joints none. Refused,
+with one line: a prismatic, planar or floating joint on the chain, a mimic
+joint on it, links that do not connect base to tip, a link with two parents,
+and what :func:`~robot_kinematics.core.urdf.parse_description` refuses.
+Joints off the chain (a gripper's fingers) are left out.
+"""
+
+import math
+
+import numpy as np
+
+from robot_kinematics.core.chain import SerialChain
+from robot_kinematics.core.urdf import MAX_DESCRIPTION_LENGTH, parse_description, vector
+from robot_kinematics.core.validation import preview
+
+MAX_LINK_NAME_LENGTH = 4096
+"""Longest link or joint name read, characters."""
+
+_MOVABLE = ('revolute', 'continuous')
+
+
+def origin_matrix(joint) -> np.ndarray:
+    """Build the 4x4 transform of a joint's ``<origin>``: ``T(xyz) Rz(yaw) Ry(pitch) Rx(roll)``."""
+    x, y, z = vector(joint, 'origin', 'xyz')
+    roll, pitch, yaw = vector(joint, 'origin', 'rpy')
+    cr, sr, cp, sp, cy, sy = (math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch),
+                              math.cos(yaw), math.sin(yaw))
+    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr, x],
+                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr, y],
+                     [-sp, cp * sr, cp * cr, z],
+                     [0.0, 0.0, 0.0, 1.0]])
+
+
+def chain_from_urdf(text: str, base: str | None = None, tip: str | None = None,
+                    max_length: int = MAX_DESCRIPTION_LENGTH) -> SerialChain:
+    """
+    Read the chain from ``base`` to ``tip`` of URDF ``text``.
+
+    Raises
+    ------
+    ValueError
+        With the reason, naming the first element that does not fit.
+
+    """
+    robot = parse_description(text, max_length)
+    links = [link.get('name') for link in robot.findall('link')]
+    if not all(links) or len(set(links)) != len(links):
+        raise ValueError('every link needs a name of its own')
+    parent_joint = {}
+    for joint in robot.findall('joint'):
+        name, parent, child = joint.get('name'), joint.find('parent'), joint.find('child')
+        if not name or parent is None or child is None:
+            raise ValueError(f'joint {preview(name)} needs a name, a parent and a child')
+        child_link = child.get('link')
+        if child_link in parent_joint:
+            raise ValueError(f'link {preview(child_link)} has two parent joints')
+        parent_joint[child_link] = joint
+    for name in links + [j.get('name') for j in parent_joint.values()]:
+        if len(name) > MAX_LINK_NAME_LENGTH:
+            raise ValueError(f'a name has {len(name)} characters, more than '
+                             f'{MAX_LINK_NAME_LENGTH}')
+    roots = [link for link in links if link not in parent_joint]
+    parents = {joint.find('parent').get('link') for joint in parent_joint.values()}
+    leaves = [link for link in links if link not in parents]
+    if base is None:
+        if len(roots) != 1:
+            raise ValueError(f'the description has {len(roots)} root links {preview(roots)}; '
+                             f'name the base link')
+        base = roots[0]
+    if tip is None:
+        if len(leaves) != 1:
+            raise ValueError(f'the description has {len(leaves)} leaf links '
+                             f'{preview(leaves)}; name the tip link')
+        tip = leaves[0]
+    for which, link in (('base', base), ('tip', tip)):
+        if link not in links:
+            raise ValueError(f'the {which} link {preview(link)} is not in the description')
+    path, link = [], tip
+    while link != base:
+        if link not in parent_joint or len(path) > len(parent_joint):
+            raise ValueError(f'no chain of joints leads from {preview(base)} to {preview(tip)}')
+        path.append(parent_joint[link])
+        link = path[-1].find('parent').get('link')
+    return _chain(list(reversed(path)), base, tip)
+
+
+def _chain(path: list, base: str, tip: str) -> SerialChain:
+    """Fold the fixed joints of ``path`` (base to tip) into the movable ones' origins."""
+    names, origins, axes, lower, upper = [], [], [], [], []
+    pending = np.eye(4)
+    for joint in path:
+        kind, name = joint.get('type'), joint.get('name')
+        if joint.find('mimic') is not None:
+            raise ValueError(f'joint {preview(name)} is a mimic joint; the chain takes '
+                             f'independent joints only')
+        if kind == 'fixed':
+            pending = pending @ origin_matrix(joint)
+            continue
+        if kind not in _MOVABLE:
+            raise ValueError(f'joint {preview(name)} is {preview(kind)}; the chain takes '
+                             f'revolute, continuous and fixed joints only')
+        axis = np.array(vector(joint, 'axis', 'xyz'))
+        norm = float(np.linalg.norm(axis))
+        if not norm > 1e-9:
+            raise ValueError(f'joint {preview(name)} has a zero axis')
+        low, high = -math.inf, math.inf
+        if kind == 'revolute':
+            low, high = _limits(joint)
+        names.append(name)
+        origins.append(tuple((pending @ origin_matrix(joint)).ravel().tolist()))
+        axes.append(tuple((axis / norm).tolist()))
+        lower.append(low)
+        upper.append(high)
+        pending = np.eye(4)
+    if not names:
+        raise ValueError(f'no movable joint between {preview(base)} and {preview(tip)}')
+    return SerialChain(joint_names=tuple(names), origins=tuple(origins), axes=tuple(axes),
+                       tip=tuple(pending.ravel().tolist()), lower=tuple(lower),
+                       upper=tuple(upper), base_link=base, tip_link=tip)
+
+
+def _limits(joint) -> tuple[float, float]:
+    """Read a revolute joint's ``<limit lower upper>``, rad (0 for a missing one, as URDF says)."""
+    limit = joint.find('limit')
+    name = joint.get('name')
+    if limit is None:
+        raise ValueError(f'revolute joint {preview(name)} needs a <limit>')
+    try:
+        low, high = float(limit.get('lower', '0')), float(limit.get('upper', '0'))
+    except ValueError:
+        raise ValueError(f'joint {preview(name)}: limits must be numbers') from None
+    if not (math.isfinite(low) and math.isfinite(high) and low <= high):
+        raise ValueError(f'joint {preview(name)}: limits need finite lower <= upper, got '
+                         f'{low:g} and {high:g}')
+    return low, high

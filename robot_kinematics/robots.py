@@ -1,0 +1,65 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Published arms as standard-DH tables, for ``urdf/robots/`` and the tests of the general IK.
+
+Units: m, rad. ``A_i = R_z(q_i + offset_i) T_z(d_i) T_x(a_i) R_x(alpha_i)``;
+each arm's URDF is :func:`~robot_kinematics.core.urdf.dh_urdf` of its table
+(``robot-kinematics urdf robot NAME`` prints it). The kinematic parameters are
+facts from the sources named; nothing is copied from a description file.
+"""
+
+from dataclasses import dataclass
+import math
+
+from robot_kinematics.core.urdf import dh_urdf
+
+DEG = math.pi / 180.0
+HALF_PI = math.pi / 2
+
+
+@dataclass(frozen=True)
+class DHRobot:
+    """An arm's standard-DH table, joint limits (rad) and where they are published."""
+
+    name: str
+    d: tuple[float, ...]
+    a: tuple[float, ...]
+    alpha: tuple[float, ...]
+    lower: tuple[float, ...]
+    upper: tuple[float, ...]
+    offsets: tuple[float, ...] = (0.0,) * 6
+    source: str = ''
+
+    def urdf(self) -> str:
+        """Write this arm's URDF, ``base_link`` to ``tool0`` equal to ``A_1 ... A_6``."""
+        return dh_urdf(self.name, self.d, self.a, self.alpha, self.lower, self.upper,
+                       self.offsets)
+
+
+ROBOTS = {robot.name: robot for robot in (
+    DHRobot('ur5e', d=(0.1625, 0.0, 0.0, 0.1333, 0.0997, 0.0996),
+            a=(0.0, -0.425, -0.3922, 0.0, 0.0, 0.0),
+            alpha=(HALF_PI, 0.0, 0.0, HALF_PI, -HALF_PI, 0.0),
+            lower=(-2 * math.pi,) * 6, upper=(2 * math.pi,) * 6,
+            source='Universal Robots, "DH parameters for calculations of kinematics and '
+                   'dynamics" (UR5e); joint ranges +-360 deg from the UR5e technical '
+                   'specifications'),
+    DHRobot('puma560', d=(0.0, 0.0, 0.15005, 0.4318, 0.0, 0.0),
+            a=(0.0, 0.4318, 0.0203, 0.0, 0.0, 0.0),
+            alpha=(HALF_PI, 0.0, -HALF_PI, HALF_PI, -HALF_PI, 0.0),
+            lower=tuple(v * DEG for v in (-160, -45, -225, -110, -100, -266)),
+            upper=tuple(v * DEG for v in (160, 225, 45, 170, 100, 266)),
+            source='Corke, Robotics Toolbox Puma560 (standard DH after Armstrong, Khatib and '
+                   'Burdick 1986; Corke and Armstrong-Helouvry 1994), its joint limits'),
+    DHRobot('irb120', d=(0.29, 0.0, 0.0, 0.302, 0.0, 0.072),
+            a=(0.0, 0.27, 0.07, 0.0, 0.0, 0.0),
+            alpha=(-HALF_PI, 0.0, -HALF_PI, HALF_PI, -HALF_PI, 0.0),
+            offsets=(0.0, -HALF_PI, 0.0, 0.0, 0.0, math.pi),
+            lower=tuple(v * DEG for v in (-165, -110, -110, -160, -120, -400)),
+            upper=tuple(v * DEG for v in (165, 110, 70, 160, 120, 400)),
+            source='ABB IRB 120 product specification (3HAC035960): 290 mm to axis 2, 270 mm '
+                   'upper arm, 70 mm and 302 mm to the wrist, 72 mm to the flange; axis '
+                   'working ranges'),
+)}
+"""The published arms, by name."""

@@ -1,0 +1,210 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Any arm from its URDF, against Pinocchio, round trips and a numeric solver written here.
+
+The chain's forward kinematics against Pinocchio; the closed-form IK against round trips, a
+multi-seed numeric solver, and the singular sets.
+
+The arms are written from published DH tables (``robot_kinematics/robots.py``, sources cited).
+"""
+
+import dataclasses
+import math
+import pathlib
+
+import numpy as np
+import pinocchio
+import pytest
+from robot_kinematics.core import forward_kinematics, SixLinkArm, solve_ik
+from robot_kinematics.core.angles import wrap_to_pi
+from robot_kinematics.core.chain import chain_forward_kinematics
+from robot_kinematics.core.ik_chain import as_paper_arm, classify
+from robot_kinematics.core.urdf_chain import chain_from_urdf
+from robot_kinematics.robots import ROBOTS
+from test_urdf import configuration
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+CLASSES = {'ur5e': 'three_parallel_two_intersecting',
+           'puma560': 'spherical_wrist_two_parallel',
+           'irb120': 'spherical_wrist_two_parallel'}
+
+
+def chain_of(name):
+    path = (ROOT / 'urdf' / 'six_link_arm.urdf' if name == 'paper'
+            else ROOT / 'urdf' / 'robots' / f'{name}.urdf')
+    return chain_from_urdf(path.read_text())
+
+
+def unlimited(chain):
+    return dataclasses.replace(chain, lower=(-math.inf,) * 6, upper=(math.inf,) * 6)
+
+
+def within_limits(chain, rng, count):
+    return rng.uniform(np.maximum(chain.lower, -np.pi), np.minimum(chain.upper, np.pi),
+                       (count, chain.n_joints))
+
+
+@pytest.mark.parametrize('name', sorted(ROBOTS))
+def test_the_shipped_robot_urdfs_are_the_published_tables(name):
+    assert (ROOT / 'urdf' / 'robots' / f'{name}.urdf').read_text() == ROBOTS[name].urdf()
+
+
+@pytest.mark.parametrize('name', sorted(ROBOTS) + ['paper'])
+def test_chain_forward_kinematics_equals_pinocchio(name, rng):
+    chain = chain_of(name)
+    text = (ROOT / 'urdf' / ('six_link_arm.urdf' if name == 'paper' else f'robots/{name}.urdf'))
+    model = pinocchio.buildModelFromXML(text.read_text())
+    data = model.createData()
+    tip = model.getFrameId('tool0')
+    q = within_limits(chain, rng, 1000)
+    expected = forward_kinematics(chain, q)
+    for k in range(len(q)):
+        pinocchio.framesForwardKinematics(model, data, configuration(model, q[k]))
+        np.testing.assert_allclose(data.oMf[tip].homogeneous, expected[k], rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize('name', sorted(ROBOTS) + ['paper'])
+def test_ten_thousand_configurations_come_back_among_the_valid_solutions(name, rng):
+    chain = chain_of(name)
+    q = within_limits(chain, rng, 10_000)
+    solutions = solve_ik(chain, forward_kinematics(chain, q))
+    assert np.isfinite(solutions.q).all()
+    gap = np.where(solutions.valid, np.abs(wrap_to_pi(solutions.q - q[:, None])).max(-1), 9.0)
+    assert gap.min(axis=1).max() < 1e-8
+    assert solutions.position_error[solutions.valid].max() <= 1e-9
+    assert solutions.orientation_error[solutions.valid].max() <= 1e-9
+    limited = np.array([(low, high) for _, low, high in chain.limited_joints])
+    if len(limited):
+        inside = solutions.q[solutions.valid][:, [k for k, _, _ in chain.limited_joints]]
+        assert ((inside >= limited[:, 0] - 1e-7) & (inside <= limited[:, 1] + 1e-7)).all()
+
+
+@pytest.mark.parametrize('name', sorted(ROBOTS))
+def test_the_geometry_class_is_found_from_the_axes(name):
+    assert classify(chain_of(name)).name == CLASSES[name]
+
+
+def test_the_papers_arm_through_its_urdf_is_the_papers_solver():
+    chain = chain_of('paper')
+    arm, paper_arm = as_paper_arm(chain), SixLinkArm()
+    lengths = ('l1', 'l2', 'l3', 'l4', 'le')
+    np.testing.assert_allclose([getattr(arm, n) for n in lengths],
+                               [getattr(paper_arm, n) for n in lengths], rtol=0, atol=1e-15)
+    assert all(as_paper_arm(chain_of(name)) is None for name in ROBOTS)
+    q = np.random.default_rng(3).uniform(-np.pi, np.pi, (500, 6))
+    poses = forward_kinematics(chain, q)
+    general, paper = solve_ik(chain, poses), solve_ik(SixLinkArm(), poses)
+    np.testing.assert_allclose(general.q, paper.q, rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(general.status, paper.status)
+
+
+def numeric_solutions(chain, pose, seeds):
+    """Levenberg-Marquardt from every seed on a finite-difference Jacobian; the distinct roots."""
+    def error(angles):
+        fk = chain_forward_kinematics(chain, angles)
+        return np.concatenate([fk[..., :3, 3] - pose[:3, 3],
+                               (fk[..., :3, :3] - pose[:3, :3]).reshape(*angles.shape[:-1], 9)],
+                              -1)
+
+    q, damping = seeds.copy(), np.full(len(seeds), 1e-3)
+    cost = (error(q) ** 2).sum(-1)
+    for _ in range(200):
+        residual = error(q)
+        jacobian = np.stack([(error(q + 1e-7 * np.eye(6)[j]) - residual) / 1e-7
+                             for j in range(6)], -1)
+        normal = np.swapaxes(jacobian, -1, -2) @ jacobian
+        step = np.linalg.solve(normal + damping[:, None, None] * np.eye(6),
+                               (np.swapaxes(jacobian, -1, -2) @ residual[..., None]))[..., 0]
+        trial = q - step
+        trial_cost = (error(trial) ** 2).sum(-1)
+        better = trial_cost < cost
+        q[better], cost[better] = trial[better], trial_cost[better]
+        damping = np.where(better, damping / 3.0, damping * 4.0)
+    q = wrap_to_pi(q)
+    fk = chain_forward_kinematics(chain, q)
+    converged = (np.linalg.norm(fk[:, :3, 3] - pose[:3, 3], axis=-1) < 1e-10) & (
+        np.abs(fk[:, :3, :3] - pose[:3, :3]).max(axis=(-2, -1)) < 1e-10)
+    found = []
+    for angles in q[converged]:
+        if all(np.abs(wrap_to_pi(angles - other)).max() > 1e-6 for other in found):
+            found.append(angles)
+    return np.array(found)
+
+
+@pytest.mark.parametrize('name', sorted(ROBOTS))
+def test_the_solution_set_is_the_multi_seed_numeric_solvers(name):
+    chain = unlimited(chain_of(name))
+    rng = np.random.default_rng(11)
+    poses = forward_kinematics(chain, rng.uniform(-np.pi, np.pi, (30, 6)))
+    for pose in poses:
+        ours = solve_ik(chain, pose)
+        mine = ours.q[ours.valid]
+        distinct = [q for k, q in enumerate(mine)
+                    if all(np.abs(wrap_to_pi(q - other)).max() > 1e-6 for other in mine[:k])]
+        numeric = numeric_solutions(chain, pose, rng.uniform(-np.pi, np.pi, (200, 6)))
+        for _ in range(3):  # a root with a small basin can need more seeds
+            if len(numeric) >= len(distinct):
+                break
+            more = numeric_solutions(chain, pose, rng.uniform(-np.pi, np.pi, (600, 6)))
+            numeric = np.array([q for k, q in enumerate(np.concatenate([numeric, more]))
+                                if all(np.abs(wrap_to_pi(q - other)).max() > 1e-6
+                                       for other in np.concatenate([numeric, more])[:k])])
+        assert len(numeric) == len(distinct), (len(numeric), len(distinct))
+        for q in numeric:
+            assert np.abs(wrap_to_pi(mine - q)).max(axis=-1).min() < 1e-7
+
+
+def singular_configurations(name, rng, count=200):
+    """Draw configurations on each singular set of the arm: straight wrist, stretched elbow."""
+    chain = unlimited(chain_of(name))
+    q = rng.uniform(-np.pi, np.pi, (3, count, 6))
+    q[0, :, 4] = rng.choice([0.0, np.pi], count)  # wrist: axes 4 and 6 aligned
+    q[1, :, 4] = rng.choice([0.0, np.pi], count) + rng.normal(0.0, 1e-7, count)
+    q[2, :, 2] = 0.0  # an elbow at 0: stretched for the paper's arm, one case for the others
+    return chain, q.reshape(-1, 6)
+
+
+# The UR5e's wrist singular set (axis 6 along axes 2 to 4, theta5 at 0 or pi) leaves theta6
+# and the pitch one freedom; its choice is not complete yet (issue 16 stays open for it).
+@pytest.mark.parametrize('name', ['irb120', 'puma560', 'paper'])
+def test_poses_on_and_near_the_singular_sets_are_answered(name, rng):
+    chain, q = singular_configurations(name, rng)
+    poses = forward_kinematics(chain, q)
+    solutions = solve_ik(chain, poses)
+    assert np.isfinite(solutions.q).all()
+    assert solutions.valid.any(axis=1).all()  # every pose reached
+    assert solutions.position_error[solutions.valid].max() <= 1e-9
+    assert solutions.orientation_error[solutions.valid].max() <= 1e-9
+
+
+@pytest.mark.parametrize('edit, words', [
+    (lambda t: t.replace('type="continuous"', 'type="prismatic"', 1), "is 'prismatic'"),
+    (lambda t: t.replace('type="continuous"', 'type="floating"', 1), "is 'floating'"),
+    (lambda t: t.replace('</joint>', '<mimic joint="joint_1" /></joint>', 2), 'mimic joint'),
+    (lambda t: t.replace('</robot>', '<link name="camera" /><joint name="c" type="fixed">'
+                         '<parent link="link_2" /><child link="camera" /></joint></robot>'),
+     'name the tip link'),
+    (lambda t: t.replace('<child link="link_3" />', '<child link="link_x" />'),
+     '2 root links'),
+    (lambda t: '<!DOCTYPE r>' + t, 'DOCTYPE'),
+    (lambda t: t[:-20], 'not XML'),
+])
+def test_a_urdf_the_chain_cannot_take_is_refused_in_one_line(edit, words):
+    text = edit((ROOT / 'urdf' / 'six_link_arm.urdf').read_text())
+    with pytest.raises(ValueError) as error:
+        chain_from_urdf(text)
+    assert words in str(error.value) and '\n' not in str(error.value)
+
+
+def test_base_and_tip_choose_a_sub_chain_and_fixed_joints_fold_in():
+    text = (ROOT / 'urdf' / 'robots' / 'ur5e.urdf').read_text()
+    middle = chain_from_urdf(text, base='link_2', tip='link_5')
+    assert middle.joint_names == ('joint_3', 'joint_4', 'joint_5')
+    to_2, to_5 = chain_from_urdf(text, tip='link_2'), chain_from_urdf(text, tip='link_5')
+    q = np.random.default_rng(2).uniform(-np.pi, np.pi, (50, 6))
+    expected = np.linalg.inv(forward_kinematics(to_2, q[:, :2])) @ forward_kinematics(
+        to_5, q[:, :5])
+    np.testing.assert_allclose(forward_kinematics(middle, q[:, 2:5]), expected, atol=1e-12)
+    # tool0 hangs on a fixed joint after link_6: folded into the tip.
+    assert chain_from_urdf(text).tip_link == 'tool0'
