@@ -165,9 +165,7 @@ def singular_configurations(name, rng, count=200):
     return chain, q.reshape(-1, 6)
 
 
-# The UR5e's wrist singular set (axis 6 along axes 2 to 4, theta5 at 0 or pi) leaves theta6
-# and the pitch one freedom; its choice is not complete yet (issue 16 stays open for it).
-@pytest.mark.parametrize('name', ['irb120', 'puma560', 'paper'])
+@pytest.mark.parametrize('name', sorted(ROBOTS) + ['paper'])
 def test_poses_on_and_near_the_singular_sets_are_answered(name, rng):
     chain, q = singular_configurations(name, rng)
     poses = forward_kinematics(chain, q)

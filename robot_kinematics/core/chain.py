@@ -139,3 +139,35 @@ def chain_forward_kinematics(chain: SerialChain, q: npt.ArrayLike) -> np.ndarray
         joint[..., :3, :3] = rotations[..., k, :, :]
         pose = pose @ origin @ joint
     return pose @ chain.tip_matrix
+
+
+def chain_jacobian(chain: SerialChain, q: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+    r"""
+    Tool poses and geometric Jacobians of joint angles ``q``, in the base frame.
+
+    Column ``i`` is ``(z_i x (p_tip - o_i), z_i)``: the tip point's velocity
+    (m/s) and the tool's angular velocity (rad/s) per unit rate of joint
+    ``i``, with ``z_i`` its axis and ``o_i`` its frame's origin at ``q``.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Poses (..., 4, 4) and Jacobians (..., 6, n).
+
+    """
+    q = finite_array(q, 'q', (chain.n_joints,))
+    rotations = rotations_about(np.array(chain.axes), q)
+    pose = np.broadcast_to(np.eye(4), q.shape[:-1] + (4, 4)).copy()
+    joint = np.zeros(q.shape[:-1] + (4, 4))
+    joint[..., 3, 3] = 1.0
+    axes, origins = [], []
+    for k, (origin, axis) in enumerate(zip(chain.origin_matrices, np.array(chain.axes))):
+        pose = pose @ origin
+        axes.append(pose[..., :3, :3] @ axis)
+        origins.append(pose[..., :3, 3])
+        joint[..., :3, :3] = rotations[..., k, :, :]
+        pose = pose @ joint
+    pose = pose @ chain.tip_matrix
+    z, o = np.stack(axes, -1), np.stack(origins, -1)
+    linear = np.cross(z, pose[..., :3, 3, None] - o, axisa=-2, axisb=-2, axisc=-2)
+    return pose, np.concatenate([linear, z], axis=-2)

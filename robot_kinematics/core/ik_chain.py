@@ -37,7 +37,8 @@ import numpy as np
 import numpy.typing as npt
 
 from robot_kinematics.core.angles import wrap_to_pi
-from robot_kinematics.core.chain import chain_forward_kinematics, rotations_about, SerialChain
+from robot_kinematics.core.chain import chain_forward_kinematics, chain_jacobian
+from robot_kinematics.core.chain import rotations_about, SerialChain
 from robot_kinematics.core.dh import forward_kinematics
 from robot_kinematics.core.ik6 import _fit_limits, IKSolutions, IKStatus, POSITION_BOUND
 from robot_kinematics.core.ik6 import RIGIDITY_TOLERANCE, solve_ik
@@ -168,6 +169,18 @@ def solve_chain_ik(chain: SerialChain, T_base_tip: npt.ArrayLike, wrap: bool = T
             part = array[singular]
             part[better] = other[better]
             array[singular] = part
+    worst = np.maximum(position_error, orientation_error)
+    near = (worst < POLISH_FROM) & (worst > POLISH_BELOW)
+    if near.any():
+        goals = np.broadcast_to(poses[:, None], q.shape[:2] + (4, 4))[near]
+        polished = _polish(chain, q[near], goals)
+        errors = _residuals(chain, polished[:, None], goals)
+        better = np.maximum(*errors)[:, 0] < worst[near]
+        for array, other in ((q, polished), (position_error, errors[0][:, 0]),
+                             (orientation_error, errors[1][:, 0])):
+            part = array[near]
+            part[better] = other[better]
+            array[near] = part
     if wrap:
         q = wrap_to_pi(q)
     missed = (position_error > tolerance) | (orientation_error > tolerance)
@@ -213,6 +226,34 @@ PAPER_CHECKS = 16
 """Configurations at which a chain and the paper's arm must agree to be taken for it."""
 
 
+POLISH_FROM = 1e-6
+"""Solutions that miss their pose by less than this (m and rad) get Newton steps: near a
+double root (a stretched elbow, a straight wrist) a subproblem's ``acos`` keeps only about
+half the digits."""
+
+POLISH_BELOW = 1e-13
+"""Solutions closer than this (m and rad) are left as they are: rounding, nothing to gain."""
+
+POLISH_STEPS = 3
+
+
+def _polish(chain, q, poses):
+    """Take Newton steps of the tool pose from ``q`` (K, 6) towards ``poses`` (K, 4, 4)."""
+    for _ in range(POLISH_STEPS):
+        fk, jacobian = chain_jacobian(chain, q)
+        turn = poses[:, :3, :3] @ np.swapaxes(fk[:, :3, :3], -1, -2)
+        error = np.concatenate([poses[:, :3, 3] - fk[:, :3, 3], 0.5 * np.stack(
+            [turn[:, 2, 1] - turn[:, 1, 2], turn[:, 0, 2] - turn[:, 2, 0],
+             turn[:, 1, 0] - turn[:, 0, 1]], -1)], -1)
+        # Levenberg-Marquardt with a damping of the error's size (Yamashita and Fukushima):
+        # quadratic convergence, and no long step along a direction a singular set has lost.
+        damping = (np.linalg.norm(error, axis=-1)[:, None, None] + 1e-10) * np.eye(6)
+        transposed = np.swapaxes(jacobian, -1, -2)
+        q = q + np.linalg.solve(transposed @ jacobian + damping,
+                                transposed @ error[..., None])[..., 0]
+    return q
+
+
 def _residuals(chain, q, poses):
     """Position (m) and rotation angle (rad) by which the solutions ``q`` miss their poses."""
     fk = chain_forward_kinematics(chain, q)
@@ -248,11 +289,16 @@ def _turn(omega, angle, v):
     return (rotations_about(omega, angle) @ v[..., None])[..., 0]
 
 
-def _status(shoulder, elbow, wrist, missed):
+def _status(shoulder, elbow, wrist):
+    """
+    Give the singular flag of a construction, the largest that applies.
+
+    Whether a solution reaches is left to the forward kinematics check: a
+    subproblem that missed by less than the tolerance still reaches.
+    """
     status = np.full(np.shape(shoulder), int(IKStatus.OK))
     for code, applies in ((IKStatus.ELBOW_SINGULAR, elbow), (IKStatus.WRIST_SINGULAR, wrist),
-                          (IKStatus.SHOULDER_SINGULAR, shoulder),
-                          (IKStatus.OUT_OF_REACH, missed)):
+                          (IKStatus.SHOULDER_SINGULAR, shoulder)):
         status = np.maximum(status, int(code) * applies)
     return status
 
@@ -309,8 +355,7 @@ def _solve_spherical_wrist(chain, poses, free=False):
                 theta4, wrist_free = rotation_between(np.broadcast_to(omega[3], (m, 3)), turned, v)
                 theta6 = _last_joint(omega, wrist, theta4, theta5)
                 q[:, a, b, c] = np.stack([theta1, theta2, theta3, theta4, theta5, theta6], -1)
-                flags[:, a, b, c] = _status(free1, double3, wrist_free,
-                                            (missed1 > 0) | (missed3 > 0) | (missed5 > 0))
+                flags[:, a, b, c] = _status(free1, double3 | (missed3 > 0), wrist_free)
                 free_wrist[:, a, b, c] = wrist_free
     return q.reshape(m, 8, 6), flags.reshape(m, 8), free_wrist.reshape(m, 8)
 
@@ -353,9 +398,14 @@ def _solve_three_parallel(chain, poses, free=False):
         # G = R1^T R_pose R_home^T = R(k, pitch) R5 R6.
         g = (np.swapaxes(rotations_about(omega[0], theta1), -1, -2) @ poses[:, :3, :3]
              @ home[:3, :3].T)
+        target6 = g @ omega[5]
+        # With axis 5 normal to k and to axis 6 (UR arms, the paper's), the sine of the angle
+        # between k and axis 6 is |k x axis 6|: exact at the straight wrist, where acos is not.
+        square = abs(omega[4] @ k) < GEOMETRY_TOLERANCE and abs(
+            omega[4] @ omega[5]) < GEOMETRY_TOLERANCE
         *theta5s, missed5, _, _ = rotations_to_height(
             kb, np.broadcast_to(omega[4], (m, 3)), np.broadcast_to(omega[5], (m, 3)),
-            (g @ omega[5]) @ k)
+            target6 @ k, np.linalg.norm(np.cross(target6, k), axis=-1) if square else None)
         for c, theta5 in enumerate(theta5s):
             r5 = rotations_about(omega[4], theta5)
             # R6^T R5^T k = G^T k, so R6 (G^T k) = R5^T k.
@@ -382,8 +432,7 @@ def _solve_three_parallel(chain, poses, free=False):
                                              np.broadcast_to(normal, (m, 3)),
                                              (r4 @ normal[:, None])[..., 0])
                 q[:, a, b, c] = np.stack([theta1, theta2, theta3, theta4, theta5, theta6], -1)
-                flags[:, a, b, c] = _status(free1, double3, wrist_free,
-                                            (missed1 > 0) | (missed3 > 0) | (missed5 > 0))
+                flags[:, a, b, c] = _status(free1, double3 | (missed3 > 0), wrist_free)
                 free_wrist[:, a, b, c] = wrist_free
     return q.reshape(m, 8, 6), flags.reshape(m, 8), free_wrist.reshape(m, 8)
 

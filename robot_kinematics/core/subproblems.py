@@ -33,17 +33,18 @@ def rotation_between(k, p, q) -> tuple[np.ndarray, np.ndarray]:
     """
     Subproblem 1: the rotation about ``k`` that takes ``p`` nearest ``q``.
 
-    Returns ``(theta, free)``: ``free`` where ``p`` or ``q`` lies along ``k``
-    (every angle fits; ``theta`` is then 0).
+    Returns ``(theta, free)``: ``free`` where ``p`` or ``q`` lies within
+    ``sqrt(DEGENERATE)`` of ``k`` (near a continuum of angles; ``theta`` is
+    still the one their parts normal to ``k`` give, 0 where those vanish).
     """
     p_perp = p - _dot(k, p)[..., None] * k
     q_perp = q - _dot(k, q)[..., None] * k
     sine, cosine = _dot(k, np.cross(p_perp, q_perp)), _dot(p_perp, q_perp)
     free = (_dot(p_perp, p_perp) < DEGENERATE) | (_dot(q_perp, q_perp) < DEGENERATE)
-    return np.where(free, 0.0, np.arctan2(sine, cosine)), free
+    return np.arctan2(sine, cosine), free
 
 
-def rotations_to_height(h, k, p, d):
+def rotations_to_height(h, k, p, d, sine=None):
     r"""
     Subproblem 4: both ``theta`` with ``h . R(k, theta) p = d``.
 
@@ -55,6 +56,9 @@ def rotations_to_height(h, k, p, d):
     ``|c|`` exceeds the amplitude (the nearest angle is returned twice, and
     ``missed`` holds by how much), ``free`` where the amplitude is zero, and
     ``double`` where the two roots meet (within ``DEGENERATE`` of a tangency).
+    Near a tangency ``acos`` keeps only half the digits; a caller that knows
+    ``sqrt(A^2 + B^2 - c^2)`` in another way passes it as ``sine`` and gets
+    ``atan2(sine, c)`` instead.
     """
     p_perp = p - _dot(k, p)[..., None] * k
     a, b = _dot(h, p_perp), _dot(h, np.cross(k, p))
@@ -63,7 +67,8 @@ def rotations_to_height(h, k, p, d):
     free = amplitude * amplitude < DEGENERATE
     ratio = np.where(free, 0.0, c / np.where(free, 1.0, amplitude))
     missed = np.where(free, np.abs(c), np.maximum(np.abs(c) - amplitude, 0.0))
-    offset = np.arccos(np.clip(ratio, -1.0, 1.0))
+    offset = (np.arccos(np.clip(ratio, -1.0, 1.0)) if sine is None
+              else np.arctan2(sine, np.where(free, 1.0, c)))
     centre = np.where(free, 0.0, np.arctan2(b, a))
     double = ~free & (np.abs(np.abs(ratio) - 1.0) < np.sqrt(DEGENERATE))
     return centre + offset, centre - offset, missed, free, double
