@@ -21,12 +21,12 @@ from robot_kinematics import paper, report
 from robot_kinematics.core.arm3 import ELBOWS
 from robot_kinematics.core.dh import forward_kinematics
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
-from robot_kinematics.core.ik6 import IKStatus, rank_by_seed, solve_ik
+from robot_kinematics.core.ik6 import CONFIGURATIONS, IKStatus, rank_by_seed, solve_ik
 from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
 from robot_kinematics.core.rotations import pose_matrices, quaternions_from_matrices
 from robot_kinematics.core.speed_limit import max_peak_speed, SAMPLES
 from robot_kinematics.core.trajectory import PROFILES, straight_line
-from robot_kinematics.core.urdf import six_link_urdf, three_link_urdf
+from robot_kinematics.core.urdf import MAX_DESCRIPTION_LENGTH, six_link_urdf, three_link_urdf
 
 
 class NoSolution(ValueError):
@@ -90,8 +90,31 @@ def _add_line_flags(parser):
     parser.add_argument('--elbow', choices=ELBOWS, default='up')
 
 
+def _arm(args):
+    """Read the arm of ``--urdf`` (``--base`` to ``--tip``), else take the paper's 6-link arm."""
+    if args.urdf is None:
+        return SixLinkArm()
+    from robot_kinematics.core.urdf_chain import chain_from_urdf
+    try:
+        with open(args.urdf, encoding='utf-8') as file:
+            text = file.read(MAX_DESCRIPTION_LENGTH + 1)
+    except (OSError, UnicodeDecodeError) as error:
+        raise ValueError(f'cannot read {args.urdf[:200]!r}: '
+                         f'{getattr(error, "strerror", None) or error}') from None
+    return chain_from_urdf(text, args.base, args.tip)
+
+
+def _chain_of(arm):
+    return arm.chain if isinstance(arm, SixLinkArm) else arm
+
+
 def _fk(args):
-    pose = forward_kinematics(SixLinkArm().chain, _joints(args, 'joints'))
+    arm = _arm(args)
+    q = _joints(args, 'joints')
+    if q.shape != (len(arm.joint_names),):
+        raise ValueError(f'--joints takes {len(arm.joint_names)} angles for this arm, got '
+                         f'{q.size}')
+    pose = forward_kinematics(_chain_of(arm), q)
     result = {'position_m': pose[:3, 3].tolist(),
               'quaternion_xyzw': quaternions_from_matrices(pose[:3, :3]).tolist(),
               'matrix': pose.tolist()}
@@ -102,13 +125,15 @@ def _fk(args):
 
 
 def _ik(args):
-    arm = SixLinkArm()
+    arm = _arm(args)
+    if len(arm.joint_names) != 6:
+        raise ValueError(f'ik solves 6-joint arms; this chain has {len(arm.joint_names)} joints')
     q_from = _joints(args, 'joints', required=False)
     if q_from is not None and (args.position, args.quaternion) != (None, None):
         raise ValueError('give either --position and --quaternion or --joints / --joints-deg, '
                          'not both')
     if q_from is not None:
-        pose = forward_kinematics(arm.chain, q_from)
+        pose = forward_kinematics(_chain_of(arm), q_from)
     elif args.position is not None and args.quaternion is not None:
         pose = pose_matrices(args.position, args.quaternion)
     else:
@@ -118,13 +143,47 @@ def _ik(args):
     nearest = int(rank_by_seed(solutions, seed)[0]) if seed is not None else None
     if nearest is not None and not solutions.valid[nearest]:
         nearest = None
-    result = {'solutions': report.solution_records(solutions), 'nearest': nearest}
+    labels, how = CONFIGURATIONS, "closed form: the paper's procedure"
+    if not isinstance(arm, SixLinkArm):
+        from robot_kinematics.core import ik_chain
+        labels, how = ik_chain.configurations(arm), ik_chain.method(arm)
+    result = {'solutions': report.solution_records(solutions, labels), 'nearest': nearest,
+              'joint_names': list(arm.joint_names), 'method': how}
     if not solutions.valid.any():
         reason = IKStatus(solutions.status.max()).name.lower()
         raise NoSolution(f'no valid solution ({reason})', result if args.json else None)
     if args.json:
         return result
     return report.solutions_table(result['solutions'], nearest)
+
+
+def _inspect(args):
+    from robot_kinematics.core import ik_chain
+    if args.urdf is None:
+        raise ValueError('give --urdf FILE')
+    chain = _arm(args)
+    geometry = ik_chain.classify(chain)
+    result = {'base_link': chain.base_link, 'tip_link': chain.tip_link,
+              'joint_names': list(chain.joint_names),
+              'lower_rad': [v if np.isfinite(v) else None for v in chain.lower],
+              'upper_rad': [v if np.isfinite(v) else None for v in chain.upper],
+              'geometry': ('paper_six_link_arm' if ik_chain.as_paper_arm(chain) is not None
+                           else geometry.name),
+              'method': ik_chain.method(chain),
+              'parallel_axes': [[i + 1, j + 1] for i, j in geometry.parallel],
+              'intersecting_axes': [[i + 1, j + 1] for i, j in geometry.intersecting]}
+    if args.json:
+        return result
+    rows = [[name, 'continuous' if low is None else f'{np.degrees(low):.3f}',
+             'continuous' if high is None else f'{np.degrees(high):.3f}']
+            for name, low, high in zip(result['joint_names'], result['lower_rad'],
+                                       result['upper_rad'])]
+    pairs = {key: ', '.join(f'{i}-{j}' for i, j in result[key]) or 'none'
+             for key in ('parallel_axes', 'intersecting_axes')}
+    return (f"chain {result['base_link']} -> {result['tip_link']}, {len(rows)} joints\n"
+            + report.table(['joint', 'lower (deg)', 'upper (deg)'], rows)
+            + f"\ngeometry: {result['geometry']} (parallel axes {pairs['parallel_axes']}; "
+            f"intersecting {pairs['intersecting_axes']})\nik: {result['method']}")
 
 
 def _move(args):
@@ -213,8 +272,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog='robot-kinematics', description=__doc__.split('\n\n')[0].strip())
     commands = parser.add_subparsers(dest='command', required=True, parser_class=_Parser)
 
-    fk = commands.add_parser('fk', help='tool pose of the 6-link arm from joint angles')
-    _add_joint_flags(fk, 'joints', 6, 'joint angles')
+    fk = commands.add_parser('fk', help='tool pose from joint angles (the 6-link arm or '
+                             '--urdf)')
+    _add_joint_flags(fk, 'joints', '+', 'joint angles')
 
     ik = commands.add_parser('ik', help="the eight IK solutions of the 6-link arm (the paper's "
                              'four first)')
@@ -224,6 +284,13 @@ def build_parser() -> argparse.ArgumentParser:
     _add_joint_flags(ik, 'joints', 6, 'or the pose of these joint angles')
     _add_joint_flags(ik, 'seed', 6, 'rank the solutions by distance to this configuration')
     ik.add_argument('--raw', action='store_true', help='keep raw branch angles (no wrapping)')
+    inspect = commands.add_parser('inspect', help="a URDF chain's joints, limits, axis "
+                                  'geometry and IK method')
+    for sub in (fk, ik, inspect):
+        sub.add_argument('--urdf', metavar='FILE', help='the arm of this URDF (default: the '
+                         "paper's 6-link arm)")
+        sub.add_argument('--base', metavar='LINK', help='base link (default: the root)')
+        sub.add_argument('--tip', metavar='LINK', help='tip link (default: the one leaf)')
 
     trajectory = commands.add_parser('trajectory', help='straight-line move of the 3-link arm')
     _add_line_flags(trajectory)
@@ -245,7 +312,7 @@ def build_parser() -> argparse.ArgumentParser:
     experiment = commands.add_parser('experiment', help="the paper's Table 1 and joint-2 torques")
     experiment.add_argument('--profile', choices=PROFILES, default='quintic')
     experiment.add_argument('--elbow', choices=ELBOWS, default='up')
-    for sub in (fk, ik, trajectory, torques, max_speed, experiment):
+    for sub in (fk, ik, inspect, trajectory, torques, max_speed, experiment):
         sub.add_argument('--json', action='store_true', help='machine-readable output')
 
     urdf = commands.add_parser('urdf', help="an arm's URDF (robot_description) on stdout")
@@ -309,8 +376,8 @@ def _demo(args):
         raise NoSolution('the demo did not complete', None)
 
 
-COMMANDS = {'fk': _fk, 'ik': _ik, 'trajectory': _trajectory, 'torques': _torques,
-            'max-speed': _max_speed, 'experiment': _experiment, 'urdf': _urdf,
+COMMANDS = {'fk': _fk, 'ik': _ik, 'inspect': _inspect, 'trajectory': _trajectory,
+            'torques': _torques, 'max-speed': _max_speed, 'experiment': _experiment, 'urdf': _urdf,
             'figures': _figures, 'demo': _demo, 'ros': _ros}
 
 

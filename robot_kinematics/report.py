@@ -42,9 +42,9 @@ def records(configurations, q, valid, status, position_errors, orientation_error
                 configurations, q, valid, status, position_errors, orientation_errors)]
 
 
-def solution_records(solutions: IKSolutions) -> list[dict]:
-    """Turn the eight solutions of one pose into :func:`records`."""
-    return records(CONFIGURATIONS, solutions.q, solutions.valid,
+def solution_records(solutions: IKSolutions, labels=CONFIGURATIONS) -> list[dict]:
+    """Turn the solutions of one pose into :func:`records`, labelled by ``labels``."""
+    return records(labels, solutions.q, solutions.valid,
                    [IKStatus(code).name for code in solutions.status],
                    solutions.position_error, solutions.orientation_error)
 
@@ -53,12 +53,12 @@ def solutions_table(records: list[dict], nearest: int | None = None) -> str:
     """Format :func:`solution_records` as a table, angles in degrees."""
     header = ['configuration'] + [f'theta{i} (deg)' for i in range(1, 7)] + [
         'status', 'pos err (m)', 'rot err (rad)']
-    rows = [[r['configuration']] + [f'{v:.6f}' for v in np.degrees(r['q_rad'])]
+    rows = [[r['configuration']] + [float(v) for v in np.degrees(r['q_rad'])]
             + [r['status'], f"{r['position_error_m']:.2e}", f"{r['orientation_error_rad']:.2e}"]
             for r in records]
     text = table(header, rows)
     if nearest is not None:
-        text += f'\nnearest to the seed: {CONFIGURATIONS[nearest]}'
+        text += f"\nnearest to the seed: {records[nearest]['configuration']}"
     return text
 
 

@@ -3,6 +3,7 @@
 """The robot-kinematics command line, run as a user runs it."""
 
 import json
+import pathlib
 import subprocess
 import sys
 
@@ -11,6 +12,9 @@ import numpy as np
 import pytest
 from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
 from test_dh import reference_fk
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+UR5E = str(ROOT / 'urdf' / 'robots' / 'ur5e.urdf')
 
 
 def run(*args):
@@ -89,7 +93,7 @@ def test_reachable_poses_are_solved_by_default(joints_deg, status):
 @pytest.mark.parametrize('args, status, message', [
     (('ik', '--position', '0.3', 'nan', '0.3', '--quaternion', '0', '0', '0', '1'), 2, 'NaN'),
     (('ik', '--position', '0.3', '0', '0.3', '--quaternion', '0', '0', '0', '0'), 2, 'norm 0'),
-    (('fk', '--joints', '1', '2'), 2, 'expected 6 arguments'),
+    (('fk', '--joints', '1', '2'), 2, '--joints takes 6 angles for this arm, got 2'),
     (('ik', '--position', '3', '0', '0.3', '--quaternion', '0', '0', '0', '1'), 1,
      'no valid solution (out_of_reach)'),
     (('trajectory', '--end', '0.4', '0.25', '0.9'), 2, 'leaves the usable workspace'),
@@ -183,3 +187,41 @@ def test_tables_show_no_negative_zero():
 
 def test_the_help_of_ros_up_counts_the_four_nodes():
     assert 'run the four nodes' in run('ros', '--help').stdout
+
+
+def test_fk_of_a_urdf_arm_is_its_published_home_pose():
+    """The UR5e at zero: x = a2 + a3, y = -(d4 + d6), z = d1 - d5 (Universal Robots' table)."""
+    result = run_json('fk', '--urdf', UR5E, '--joints', *['0'] * 6)
+    np.testing.assert_allclose(result['position_m'], [-0.425 - 0.3922, -(0.1333 + 0.0996),
+                                                      0.1625 - 0.0997], atol=1e-15)
+
+
+def test_ik_of_a_urdf_arm_names_its_joints_and_method_and_returns_the_configuration():
+    q = np.radians([10, 20, -30, 40, 50, 60])
+    result = run_json('ik', '--urdf', str(ROOT / 'urdf' / 'robots' / 'puma560.urdf'), '--joints',
+                      *map(str, q), '--seed', *map(str, q))
+    assert result['joint_names'] == [f'joint_{i}' for i in range(1, 7)]
+    assert result['method'].startswith('closed form: subproblems')
+    nearest = result['solutions'][result['nearest']]
+    np.testing.assert_allclose(nearest['q_rad'], q, atol=1e-9)
+    assert nearest['valid'] and nearest['position_error_m'] < 1e-12
+
+
+def test_inspect_names_the_geometry_class_and_the_papers_arm():
+    ur5e = run_json('inspect', '--urdf', UR5E)
+    assert ur5e['geometry'] == 'three_parallel_two_intersecting'
+    assert [2, 3] in ur5e['parallel_axes'] and [5, 6] in ur5e['intersecting_axes']
+    assert run_json('inspect', '--urdf', str(ROOT / 'urdf' / 'six_link_arm.urdf'))['geometry'] == (
+        'paper_six_link_arm')
+
+
+@pytest.mark.parametrize('args, words', [
+    (('ik', '--urdf', '/nonexistent.urdf', '--joints', *['0'] * 6), 'cannot read'),
+    (('fk', '--urdf', UR5E, '--joints', '0', '0'), 'takes 6 angles'),
+    (('inspect', '--urdf', UR5E, '--tip', 'nowhere'), 'not in the'),
+    (('ik', '--urdf', UR5E, '--tip', 'link_3', '--joints', *['0'] * 6),
+     'ik solves 6-joint arms'),
+])
+def test_bad_urdf_command_lines_give_one_line(args, words):
+    done = run(*args)
+    assert done.returncode == 2 and len(done.stderr.splitlines()) == 1 and words in done.stderr

@@ -40,7 +40,8 @@ from robot_kinematics.core.angles import wrap_to_pi
 from robot_kinematics.core.chain import chain_forward_kinematics, chain_jacobian
 from robot_kinematics.core.chain import rotations_about, SerialChain
 from robot_kinematics.core.dh import forward_kinematics
-from robot_kinematics.core.ik6 import _fit_limits, IKSolutions, IKStatus, POSITION_BOUND
+from robot_kinematics.core.ik6 import _fit_limits, CONFIGURATIONS, IKSolutions, IKStatus
+from robot_kinematics.core.ik6 import POSITION_BOUND
 from robot_kinematics.core.ik6 import RIGIDITY_TOLERANCE, solve_ik
 from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.subproblems import rotation_between, rotations_to_distance
@@ -252,6 +253,18 @@ def _polish(chain, q, poses):
         q = q + np.linalg.solve(transposed @ jacobian + damping,
                                 transposed @ error[..., None])[..., 0]
     return q
+
+
+def configurations(chain: SerialChain) -> tuple[str, ...]:
+    """Label the solutions :func:`solve_chain_ik` returns for ``chain``, in their order."""
+    return CONFIGURATIONS if as_paper_arm(chain) is not None else classify(chain).configurations
+
+
+def method(chain: SerialChain) -> str:
+    """Say how :func:`solve_chain_ik` solves ``chain``."""
+    if as_paper_arm(chain) is not None:
+        return "closed form: the paper's procedure (the chain is the paper's 6-link arm)"
+    return classify(chain).method
 
 
 def _residuals(chain, q, poses):
