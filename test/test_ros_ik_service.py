@@ -135,3 +135,42 @@ def test_joint_limits_hold_modulo_a_turn_nearest_the_seed(client_node, solve):
                                        rtol=0, atol=1e-9)
     finally:
         ros_client.set_parameters(client_node, 'ik_service_node', {'joint_limits_enabled': False})
+
+
+def test_the_service_solves_the_arm_of_its_robot_description(client_node, launch):
+    """Issue 16.5: follow robot_description; refuse what it cannot solve and keep the arm."""
+    import pathlib
+    from robot_kinematics.core.urdf_chain import chain_from_urdf
+    from robot_kinematics.core.urdf import three_link_urdf
+    from robot_kinematics.ros.qos import LATCHED
+    from std_msgs.msg import String
+    root = pathlib.Path(__file__).resolve().parents[1]
+    text = (root / 'urdf' / 'robots' / 'ur5e.urdf').read_text()
+    chain = chain_from_urdf(text)
+    node = launch('ik_service_node', '-r', '__node:=ur_ik', '-r', 'solve_ik:=/ur/solve_ik',
+                  '-r', 'robot_description:=/ur/robot_description', alias='ur_ik')
+    publisher = client_node.create_publisher(String, '/ur/robot_description', LATCHED)
+    client = client_node.create_client(SolveIK, '/ur/solve_ik')
+    q = np.array([0.3, -1.2, 1.4, -0.6, 1.1, 0.4])
+    pose = forward_kinematics(chain, q)
+    request = ros_client.solve_ik_request(pose[:3, 3], quaternions_from_matrices(pose[:3, :3]),
+                                          seed=q)
+    try:
+        publisher.publish(String(data=text))
+        ros_client.wait_until(client_node, lambda: 'the IK solves' in node.log_path.read_text(),
+                              30.0, 'the IK node to take the UR5e')
+        response = ros_client.call(client_node, client, request, 30.0)
+        assert response.success and list(response.solutions[0].name) == list(
+            chain.joint_names)
+        nearest = np.array(response.solutions[response.nearest].position)
+        np.testing.assert_allclose(nearest, q, atol=1e-9)
+        publisher.publish(String(data=three_link_urdf()))  # 3 joints: refused, the UR5e stays
+        ros_client.wait_until(client_node, lambda: 'refused a robot_description' in
+                              node.log_path.read_text(), 30.0, 'the refusal')
+        again = ros_client.call(client_node, client, request, 30.0)
+        np.testing.assert_allclose(again.solutions[again.nearest].position, q, atol=1e-9)
+    finally:
+        client_node.destroy_client(client)
+        client_node.destroy_publisher(publisher)
+    assert node.poll() is None
+    assert 'has 3 joints; the IK solves 6' in node.log_path.read_text()

@@ -330,12 +330,13 @@ def profile_terms(profile: JointTorqueProfile) -> dict:
             for name in TERM_NAMES + ('total',)}
 
 
-def fill_solve_ik_response(response, solutions, joint_names, header: Header) -> None:
-    """Copy the eight solutions, their labels, validity and residuals into a SolveIK response."""
+def fill_solve_ik_response(response, solutions, joint_names, header: Header,
+                           labels=CONFIGURATIONS) -> None:
+    """Copy the solutions, their labels, validity and residuals into a SolveIK response."""
     statuses = [IKStatus(code).name for code in solutions.status.tolist()]
     valid = solutions.valid.tolist()
     response.solutions = [joint_state(header, joint_names, q) for q in solutions.q.tolist()]
-    response.configurations = list(CONFIGURATIONS)
+    response.configurations = list(labels)
     response.valid = valid
     response.status = statuses
     response.position_errors = array('d', solutions.position_error.tolist())
@@ -343,12 +344,12 @@ def fill_solve_ik_response(response, solutions, joint_names, header: Header) -> 
     response.success = any(valid)
     if response.success:
         response.error_code = response.SUCCESS
-        found = [label for label, ok in zip(CONFIGURATIONS, valid) if ok]
+        found = [label for label, ok in zip(labels, valid) if ok]
         response.message = f'{len(found)} of {len(valid)} solutions valid: {", ".join(found)}'
     else:
         response.error_code = response.NO_IK_SOLUTION
         response.message = 'no valid solution: ' + ', '.join(
-            f'{label} {status}' for label, status in zip(CONFIGURATIONS, statuses))
+            f'{label} {status}' for label, status in zip(labels, statuses))
 
 
 def response_records(response) -> list[dict]:

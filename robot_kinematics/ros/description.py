@@ -1,9 +1,10 @@
 # Copyright 2026 The robot_kinematics authors
 # SPDX-License-Identifier: Apache-2.0
 """
-Following the 3-link arm's ``robot_description``, the one source of its model.
+Following ``robot_description``, the one source of an arm's model.
 
-``trajectory_node`` and ``dynamics_node`` both read the arm's lengths, point
+``ik_service_node`` reads the 6-joint chain it solves from it (:func:`follow` with
+its own reader). ``trajectory_node`` and ``dynamics_node`` both read the arm's lengths, point
 masses, rotor inertias, gravity and joint names from the ``robot_description``
 topic (``std_msgs/String``; from transient-local publishers, as
 ``robot_state_publisher`` and ``description_node`` are, and volatile ones alike). Until a
@@ -29,29 +30,37 @@ MAX_DESCRIPTION_BYTES = 4 * MAX_DESCRIPTION_LENGTH + 16
 """Largest serialized description read: the longest text in UTF-8 and the message's framing."""
 
 
-def follow(node, use) -> None:
+def three_link_arm(node, text: str) -> ThreeLinkArm:
+    """Read the 3-link arm of a description, its joint names within ``max_name_length``."""
+    arm = three_link_from_urdf(text)
+    longest, limit = max(map(len, arm.joint_names)), node.get_parameter(
+        'max_name_length').value
+    if longest > limit:
+        raise ValueError(f'it names a joint of {longest} characters, more than '
+                         f'max_name_length ({limit})')
+    return arm
+
+
+def describe_three_link_arm(arm: ThreeLinkArm) -> str:
+    """Say what a 3-link arm read from a description holds, for the log."""
+    return (f'lengths {arm.lengths} m, masses {arm.masses} kg, actuator inertias '
+            f'{arm.actuator_inertias} kg m^2, gravity {arm.gravity} m/s^2, joints '
+            f'{list(arm.joint_names)}')
+
+
+def follow(node, use, read=three_link_arm, first=ThreeLinkArm(),
+           describe=describe_three_link_arm) -> None:
     """
-    Call ``use(arm)`` with the 3-link arm of each new ``robot_description`` that differs.
+    Call ``use(model)`` with the model ``read(node, text)`` of each new description that differs.
 
     The description arrives serialized, so that an oversized one is refused unread and the
     twin of a transient-local publication (both subscriptions get it) is dropped before it
-    is converted. Joint names longer than the node's ``max_name_length`` are refused. No
-    failure, of reading or of ``use``, ends the node: it keeps the arm it has.
+    is converted. ``read`` raises ValueError for a description it refuses (logged as a
+    warning); no failure, of reading or of ``use``, ends the node: it keeps the model it has,
+    ``first`` until a description is taken.
     """
-    current, seen = [ThreeLinkArm()], deque(maxlen=32)
+    current, seen = [first], deque(maxlen=32)
     logger = node.get_logger()
-
-    def read(data: bytes) -> ThreeLinkArm:
-        if len(data) > MAX_DESCRIPTION_BYTES:
-            raise ValueError(f'it has {len(data)} serialized bytes, more than '
-                             f'{MAX_DESCRIPTION_BYTES}')
-        arm = three_link_from_urdf(deserialize_message(data, String).data)
-        longest, limit = max(map(len, arm.joint_names)), node.get_parameter(
-            'max_name_length').value
-        if longest > limit:
-            raise ValueError(f'it names a joint of {longest} characters, more than '
-                             f'max_name_length ({limit})')
-        return arm
 
     def on_description(data: bytes, info) -> None:
         identity = (info['source_timestamp'], info['publication_sequence_number'])
@@ -59,21 +68,22 @@ def follow(node, use) -> None:
             return  # the same publication through the other subscription
         seen.append(identity)
         try:
-            arm = read(data)
+            if len(data) > MAX_DESCRIPTION_BYTES:
+                raise ValueError(f'it has {len(data)} serialized bytes, more than '
+                                 f'{MAX_DESCRIPTION_BYTES}')
+            model = read(node, deserialize_message(data, String).data)
         except ValueError as error:
             logger.warning(f'refused a robot_description: {shorten(str(error), 500)}')
             return
         except Exception as error:  # a subscription callback must not end the node
             logger.error(f'failed on a robot_description: {shorten(repr(error), 500)}')
             return
-        if arm == current[0]:
+        if model == current[0]:
             return
-        current[0] = arm
-        logger.info(f'robot_description: lengths {arm.lengths} m, masses {arm.masses} kg, '
-                    f'actuator inertias {arm.actuator_inertias} kg m^2, gravity {arm.gravity} '
-                    f'm/s^2, joints {list(arm.joint_names)}')
+        current[0] = model
+        logger.info(f'robot_description: {shorten(describe(model), 500)}')
         try:
-            use(arm)
+            use(model)
         except Exception as error:
             logger.error(f'failed to take the new robot_description: '
                          f'{shorten(repr(error), 500)}')

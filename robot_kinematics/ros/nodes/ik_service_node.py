@@ -3,19 +3,27 @@
 """
 ``ik_service_node``: the ``solve_ik`` service (``robot_kinematics_msgs/srv/SolveIK``).
 
-Answers every request with the eight closed-form solutions of the 6-link arm
-(the paper's four first)
-or with ``success=false``, an error code and the reason; it never dies on
-input. Units: m, rad.
+Answers every request with the eight closed-form solutions of its arm or with
+``success=false``, an error code and the reason; it never dies on input. The arm
+is the 6-joint chain from ``base_link`` to ``tip_link`` of the latest
+``robot_description`` it can solve (:mod:`robot_kinematics.ros.description`),
+with that URDF's joint names and limits; until one arrives, the paper's 6-link
+arm of the ``l1`` ... ``le`` parameters (the paper's four solutions first). A
+description it cannot solve is refused with one warning and the arm kept; a
+change of ``base_link`` or ``tip_link`` reads the last description again.
+Units: m, rad.
 """
 
 import math
 
 from rclpy.node import Node
-from robot_kinematics.core.ik6 import rank_by_seed, solve_ik
+from robot_kinematics.core import ik_chain
+from robot_kinematics.core.chain import SerialChain
+from robot_kinematics.core.ik6 import CONFIGURATIONS, rank_by_seed, solve_ik
 from robot_kinematics.core.models import SixLinkArm
+from robot_kinematics.core.urdf_chain import chain_from_urdf
 from robot_kinematics.core.validation import preview, shorten
-from robot_kinematics.ros import conversions, parameters, runner
+from robot_kinematics.ros import conversions, description, parameters, runner
 from robot_kinematics.ros.parameters import Spec
 from robot_kinematics.ros.qos import SERVICE
 from robot_kinematics_msgs.srv import SolveIK
@@ -34,6 +42,10 @@ PARAMETERS = {
     'upper_limits': Spec([math.pi] * 6, 'upper joint limits, rad (6 values)'),
     'wrap_angles': Spec(True, 'wrap angles to (-pi, pi]; false keeps the raw branch values'),
     'max_name_length': parameters.NAME_LENGTH,
+    'base_link': Spec('', 'base link of the chain read from robot_description (empty: the '
+                          'root link)'),
+    'tip_link': Spec('', 'tip link of the chain read from robot_description (empty: the one '
+                         'leaf link)'),
 }
 
 
@@ -47,7 +59,24 @@ def build_solver(values: dict) -> dict:
                                    values['max_name_length'])
     arm = SixLinkArm(l1=values['l1'], l2=values['l2'], l3=values['l3'], l4=values['l4'],
                      le=values['le'], joint_names=joint_names, **limits)
-    return {'arm': arm, 'base_frame': frame, 'wrap': values['wrap_angles']}
+    links = tuple(parameters.frame(values[name], name, values['max_name_length'])
+                  if values[name] else None for name in ('base_link', 'tip_link'))
+    return {'arm': arm, 'base_frame': frame, 'wrap': values['wrap_angles'], 'links': links}
+
+
+def solvable_chain(text: str, links, max_name_length: int) -> SerialChain:
+    """Read the chain between ``links`` of a description; ValueError unless IK can solve it."""
+    chain = chain_from_urdf(text, *links)
+    if chain.n_joints != 6:
+        raise ValueError(f'the chain {chain.base_link} -> {chain.tip_link} has '
+                         f'{chain.n_joints} joints; the IK solves 6')
+    if ik_chain.as_paper_arm(chain) is None and not ik_chain.classify(chain).solvable:
+        raise ValueError(ik_chain.method(chain) + f' ({ik_chain.classify(chain).name})')
+    longest = max(map(len, chain.joint_names))
+    if longest > max_name_length:
+        raise ValueError(f'it names a joint of {longest} characters, more than '
+                         f'max_name_length ({max_name_length})')
+    return chain
 
 
 class IKServiceNode(Node):
@@ -55,13 +84,34 @@ class IKServiceNode(Node):
 
     def __init__(self, **kwargs):
         super().__init__('ik_service_node', **kwargs)
+        self._chain, self._description = None, None  # the described arm and its text
         self._solver = parameters.manage(self, PARAMETERS, build_solver, self._use)
         self._service = self.create_service(SolveIK, 'solve_ik', self._solve, qos_profile=SERVICE)
+        description.follow(self, self._use_chain, read=self._read, first=None,
+                           describe=lambda chain: f'the IK solves {chain.joint_names} from '
+                           f'{chain.base_link} to {chain.tip_link}: {ik_chain.method(chain)}')
         runner.watch_namesakes(self)
 
     def _use(self, solver: dict) -> None:
+        links_changed = solver['links'] != self._solver['links']
         self._solver = solver
         self.get_logger().info(f'solver parameters updated: {solver["arm"]}')
+        if links_changed and self._description is not None:
+            try:
+                self._chain = self._read(self, self._description)
+            except ValueError as error:
+                self.get_logger().warning(f'the last robot_description has no solvable chain '
+                                          f'between these links; the arm stays: '
+                                          f'{shorten(str(error), 300)}')
+
+    def _read(self, node, text: str) -> SerialChain:
+        chain = solvable_chain(text, self._solver['links'],
+                               self.get_parameter('max_name_length').value)
+        self._description = text
+        return chain
+
+    def _use_chain(self, chain: SerialChain) -> None:
+        self._chain = chain
 
     def _solve(self, request, response):
         try:
@@ -74,7 +124,7 @@ class IKServiceNode(Node):
 
     def _answer(self, request, response):
         solver = self._solver
-        arm, frame = solver['arm'], request.pose.header.frame_id
+        arm, frame = self._chain or solver['arm'], request.pose.header.frame_id
         response.nearest = -1
         if frame not in ('', solver['base_frame']):
             response.error_code = SolveIK.Response.FRAME_TRANSFORM_FAILURE
@@ -96,8 +146,10 @@ class IKServiceNode(Node):
             return response
         if seed is not None and solutions.valid.any():
             response.nearest = int(rank_by_seed(solutions, seed)[0])
+        labels = (ik_chain.configurations(arm) if isinstance(arm, SerialChain)
+                  else CONFIGURATIONS)
         conversions.fill_solve_ik_response(response, solutions, arm.joint_names,
-                                           request.pose.header)
+                                           request.pose.header, labels)
         return response
 
 
