@@ -1,0 +1,110 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+The general IK beside EAIK (Ostermeier, Külz, Althoff, RA-L 2025) on every closed-form test arm.
+
+For each arm (the paper's through its URDF, UR5e, Puma 560, ABB IRB 120): EAIK's
+``HPRobot`` is built from the chain's axes at q = 0 (its convention: the tip's
+rotation at zero is the identity, so poses are given to it times the home
+rotation's inverse), every solution it returns is checked with this package's
+forward kinematics, and then printed: the solutions per pose that reproduce it
+(to 1e-9) for random poses and for poses on the straight-wrist set (theta5 = 0
+or pi) and within 1e-7 rad of it, the poses with none, and the time of one pose
+and of a batch, one thread, ratios in the same run.
+"""
+
+import statistics
+import sys
+import time
+
+from eaik.IK_HP import HPRobot
+import numpy as np
+
+from robot_kinematics.core import forward_kinematics, solve_ik
+from robot_kinematics.core.urdf_chain import chain_from_urdf
+from robot_kinematics.robots import ROBOTS
+
+SEED = 20261216
+BATCH = 10_000
+ONE_POSE_REPEATS = 300
+TOLERANCE = 1e-9
+
+
+def peer_of(chain):
+    omega, points, home = chain.screw_axes
+    offsets = np.vstack([points[0], np.diff(points, axis=0), home[:3, 3] - points[-1]])
+    return HPRobot(omega, offsets), home[:3, :3]
+
+
+def reproducing(chain, q, pose) -> int:
+    if len(q) == 0:
+        return 0
+    fk = forward_kinematics(chain, np.asarray(q))
+    gap = np.maximum(np.linalg.norm(fk[:, :3, 3] - pose[:3, 3], axis=-1),
+                     np.abs(fk[:, :3, :3] - pose[:3, :3]).max(axis=(-2, -1)))
+    return int((gap < TOLERANCE).sum())
+
+
+def best_of(function, repeats: int) -> float:
+    times = []
+    for _ in range(repeats):
+        started = time.perf_counter()
+        function()
+        times.append(time.perf_counter() - started)
+    return statistics.median(times)
+
+
+def compare(name: str, chain, rng) -> None:
+    peer, home_rotation = peer_of(chain)
+    low, high = np.maximum(chain.lower, -np.pi), np.minimum(chain.upper, np.pi)
+    families = {'random': rng.uniform(low, high, (2000, 6))}
+    straight = rng.uniform(low, high, (1000, 6))
+    straight[:, 4] = rng.choice([0.0, np.pi], 1000)
+    families['straight wrist'] = straight
+    near = straight.copy()
+    near[:, 4] += rng.normal(0.0, 1e-7, 1000)
+    families['within 1e-7 of it'] = near
+    print(f'{name}: EAIK family {peer.getKinematicFamily()}')
+    for family, q in families.items():
+        poses = forward_kinematics(chain, q)
+        ours = solve_ik(chain, poses)
+        peer_counts = []
+        for pose in poses:
+            given = pose.copy()
+            given[:3, :3] = pose[:3, :3] @ home_rotation.T
+            solution = peer.IK(given)
+            peer_counts.append(reproducing(chain, np.array(solution.Q), pose))
+        peer_counts = np.array(peer_counts)
+        # Our solutions outside the joint limits are valid for EAIK, which knows none.
+        reach = (ours.position_error <= TOLERANCE) & (ours.orientation_error <= TOLERANCE)
+        print(f'  {family:>18}: solutions reproducing the pose, mean per pose: ours '
+              f'{reach.sum(axis=1).mean():.2f}, EAIK {peer_counts.mean():.2f}; poses with '
+              f'none: ours {(~reach.any(axis=1)).sum()}, EAIK {(peer_counts == 0).sum()} '
+              f'of {len(q)}')
+    poses = forward_kinematics(chain, rng.uniform(low, high, (BATCH, 6)))
+    given = poses.copy()
+    given[:, :3, :3] = poses[:, :3, :3] @ home_rotation.T
+    ours_one = best_of(lambda: solve_ik(chain, poses[0]), ONE_POSE_REPEATS)
+    peer_one = best_of(lambda: peer.IK(given[0]), ONE_POSE_REPEATS)
+    as_list = list(given)
+    ours_batch = best_of(lambda: solve_ik(chain, poses), 3) / BATCH
+    peer_batch = best_of(lambda: peer.IK_batched(as_list, 1), 3) / BATCH
+    print(f'  one pose: ours {ours_one * 1e6:.1f} us, EAIK {peer_one * 1e6:.1f} us: '
+          f'ours / EAIK {ours_one / peer_one:.1f}x')
+    print(f'  batch of {BATCH:,}, one thread: ours {ours_batch * 1e6:.2f} us a pose, EAIK '
+          f'{peer_batch * 1e6:.2f} us: EAIK / ours {peer_batch / ours_batch:.2f}x')
+
+
+def main() -> int:
+    import pathlib
+    root = pathlib.Path(__file__).resolve().parents[1]
+    rng = np.random.default_rng(SEED)
+    arms = {'paper (URDF)': root / 'urdf' / 'six_link_arm.urdf'}
+    arms.update({name: root / 'urdf' / 'robots' / f'{name}.urdf' for name in sorted(ROBOTS)})
+    for name, path in arms.items():
+        compare(name, chain_from_urdf(path.read_text()), rng)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
