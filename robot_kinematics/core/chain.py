@@ -32,15 +32,19 @@ def rotations_about(axes: np.ndarray, angles: np.ndarray) -> np.ndarray:
     r"""
     Rotation matrices about unit ``axes`` (..., 3) by ``angles`` (...), Rodrigues' formula.
 
-    .. math:: R = I + \sin q \, [a]_\times + (1 - \cos q) [a]_\times^2
+    .. math:: R = \cos q \, I + \sin q \, [a]_\times + (1 - \cos q) \, a a^T
     """
     axes, angles = np.asarray(axes, dtype=np.float64), np.asarray(angles, dtype=np.float64)
     x, y, z = np.moveaxis(axes, -1, 0)
-    cross = np.zeros(np.broadcast_shapes(axes.shape[:-1], angles.shape) + (3, 3))
-    cross[..., 0, 1], cross[..., 0, 2], cross[..., 1, 2] = -z, y, -x
-    cross[..., 1, 0], cross[..., 2, 0], cross[..., 2, 1] = z, -y, x
-    s, c = np.sin(angles)[..., None, None], np.cos(angles)[..., None, None]
-    return np.eye(3) + s * cross + (1.0 - c) * (cross @ cross)
+    s, c = np.sin(angles), np.cos(angles)
+    v = 1.0 - c
+    xs, ys, zs = x * s, y * s, z * s
+    xv, yv = x * v, y * v
+    xy, xz, yz = xv * y, xv * z, yv * z
+    rows = ((c + xv * x, xy - zs, xz + ys),
+            (xy + zs, c + yv * y, yz - xs),
+            (xz - ys, yz + xs, c + z * z * v))
+    return np.stack([np.stack(row, -1) for row in rows], -2)
 
 
 @dataclass(frozen=True)
