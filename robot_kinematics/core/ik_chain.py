@@ -44,7 +44,7 @@ from robot_kinematics.core.ik6 import _fit_limits, CONFIGURATIONS, IKSolutions, 
 from robot_kinematics.core.ik6 import POSITION_BOUND
 from robot_kinematics.core.ik6 import RIGIDITY_TOLERANCE, solve_ik
 from robot_kinematics.core.models import SixLinkArm
-from robot_kinematics.core.subproblems import rotation_between, rotations_to_distance
+from robot_kinematics.core.subproblems import cross, rotation_between, rotations_to_distance
 from robot_kinematics.core.subproblems import rotations_to_height
 from robot_kinematics.core.validation import batch, finite_array, first_bad, SampleError
 
@@ -76,19 +76,19 @@ def _lines(chain: SerialChain):
 
 
 def _parallel(omega, i, j) -> bool:
-    return float(np.linalg.norm(np.cross(omega[i], omega[j]))) < GEOMETRY_TOLERANCE
+    return float(np.linalg.norm(cross(omega[i], omega[j]))) < GEOMETRY_TOLERANCE
 
 
 def _meeting_point(omega, points, i, j):
     """Find the point where lines i and j meet, or None."""
     if _parallel(omega, i, j):
         return None
-    normal = np.cross(omega[i], omega[j])
+    normal = cross(omega[i], omega[j])
     gap = points[j] - points[i]
     if abs(float(gap @ normal)) / np.linalg.norm(normal) > GEOMETRY_TOLERANCE:
         return None
     # Closest point on line i to line j.
-    t = np.cross(gap, omega[j]) @ normal / (normal @ normal)
+    t = cross(gap, omega[j]) @ normal / (normal @ normal)
     return points[i] + t * omega[i]
 
 
@@ -332,52 +332,70 @@ def _wrist_rotation(chain, poses, first_three):
     return np.swapaxes(rotation, -1, -2) @ poses[:, None, :3, :3] @ home[:3, :3].T
 
 
+def _roots(pair) -> np.ndarray:
+    """Stack a subproblem's two roots (n, ...) each into one batch (2n, ...), root-major."""
+    return np.concatenate(pair, axis=0)
+
+
+def _twice(*arrays):
+    """Repeat per-row arrays (n, ...) for both roots of the next subproblem: (2n, ...)."""
+    doubled = tuple(np.concatenate([x, x], axis=0) for x in arrays)
+    return doubled if len(doubled) > 1 else doubled[0]
+
+
+def _per_pose(values, m: int, order):
+    """Put (8m, ...) values, three root levels deep, into (m, 8, ...) in configuration order."""
+    values = np.asarray(values).reshape((2, 2, 2, m) + np.shape(values)[1:])
+    return np.moveaxis(values, (3,) + tuple(order), (0, 1, 2, 3)).reshape(
+        (m, 8) + np.shape(values)[4:])
+
+
 def _solve_spherical_wrist(chain, poses, free=False):
-    """Solve ``spherical_wrist_two_parallel`` for (M,) poses: (M, 8, 6) angles, (M, 8) flags."""
+    """
+    Solve ``spherical_wrist_two_parallel`` for (M,) poses: (M, 8, 6) angles, (M, 8) flags.
+
+    Each subproblem's two roots double the batch, so one pose and many take the same few
+    NumPy calls.
+    """
     omega, points, _ = _lines(chain)
     centre = _wrist_centre(omega, points)
     k = omega[1]
-    target = _targets(chain, poses, centre)  # (M, 3)
     m = len(poses)
-    q = np.zeros((m, 2, 2, 2, 6))
-    flags = np.zeros((m, 2, 2, 2), dtype=np.int64)
-    free_wrist = np.zeros((m, 2, 2, 2), dtype=bool)
+    target = _targets(chain, poses, centre)  # (M, 3)
     # theta1: k . R(omega1, -theta1) (target - p1) = k . (centre - p1).
-    *minus_theta1, missed1, free1, _ = rotations_to_height(
-        np.broadcast_to(k, (m, 3)), np.broadcast_to(omega[0], (m, 3)), target - points[0],
-        np.full(m, k @ (centre - points[0])))
-    for a, negative in enumerate(minus_theta1):
-        theta1 = -negative
-        reached = _rotate(omega[0], points[0], negative, target)  # the centre, joint 1 undone
-        delta = np.linalg.norm(reached - points[1], axis=-1)
-        *theta3s, missed3, _, double3 = rotations_to_distance(
-            np.broadcast_to(omega[2], (m, 3)), np.broadcast_to(centre - points[2], (m, 3)),
-            np.broadcast_to(points[1] - points[2], (m, 3)), delta)
-        for b, theta3 in enumerate(theta3s):
-            elbow = _rotate(omega[2], points[2], theta3, np.broadcast_to(centre, (m, 3)))
-            theta2, _ = rotation_between(np.broadcast_to(k, (m, 3)), elbow - points[1],
-                                         reached - points[1])
-            wrist = _wrist_rotation(chain, poses, np.stack([theta1, theta2, theta3], -1)[:, None])
-            wrist = wrist[:, 0]
-            v = wrist @ omega[5]
-            *theta5s, missed5, _, _ = rotations_to_height(
-                np.broadcast_to(omega[3], (m, 3)), np.broadcast_to(omega[4], (m, 3)),
-                np.broadcast_to(omega[5], (m, 3)), v @ omega[3])
-            for c, theta5 in enumerate(theta5s):
-                turned = _turn(omega[4], theta5, np.broadcast_to(omega[5], (m, 3)))
-                theta4, wrist_free = rotation_between(np.broadcast_to(omega[3], (m, 3)), turned, v)
-                theta6 = _last_joint(omega, wrist, theta4, theta5)
-                q[:, a, b, c] = np.stack([theta1, theta2, theta3, theta4, theta5, theta6], -1)
-                flags[:, a, b, c] = _status(free1, double3 | (missed3 > 0), wrist_free)
-                free_wrist[:, a, b, c] = wrist_free
-    return q.reshape(m, 8, 6), flags.reshape(m, 8), free_wrist.reshape(m, 8)
+    *minus_theta1, _, free1, _ = rotations_to_height(
+        k, omega[0], target - points[0], np.full(m, k @ (centre - points[0])))
+    theta1 = -_roots(minus_theta1)
+    target, free1, poses = _twice(target, free1, poses)
+    reached = _rotate(omega[0], points[0], -theta1, target)  # the centre, joint 1 undone
+    *theta3s, missed3, _, double3 = rotations_to_distance(
+        omega[2], centre - points[2], points[1] - points[2],
+        np.linalg.norm(reached - points[1], axis=-1))
+    theta3 = _roots(theta3s)
+    theta1, reached, free1, poses, elbow_singular = _twice(
+        theta1, reached, free1, poses, double3 | (missed3 > 0))
+    elbow = _rotate(omega[2], points[2], theta3, np.broadcast_to(centre, reached.shape))
+    theta2, _ = rotation_between(k, elbow - points[1], reached - points[1])
+    wrist = _wrist_rotation(chain, poses, np.stack([theta1, theta2, theta3], -1)[:, None])[:, 0]
+    v = wrist @ omega[5]
+    *theta5s, _, _, _ = rotations_to_height(omega[3], omega[4], omega[5], v @ omega[3])
+    theta5 = _roots(theta5s)
+    theta1, theta2, theta3, wrist, v, free1, elbow_singular = _twice(
+        theta1, theta2, theta3, wrist, v, free1, elbow_singular)
+    turned = _turn(omega[4], theta5, np.broadcast_to(omega[5], v.shape))
+    theta4, wrist_free = rotation_between(omega[3], turned, v)
+    theta6 = _last_joint(omega, wrist, theta4, theta5)
+    q = np.stack([theta1, theta2, theta3, theta4, theta5, theta6], -1)
+    order = (2, 1, 0)  # the roots went theta1, theta3, theta5: (wrist, elbow, shoulder, pose)
+    status = _status(free1, elbow_singular, wrist_free)
+    return _per_pose(q, m, order), _per_pose(status, m, order), _per_pose(wrist_free, m, order)
 
 
 def _last_joint(omega, wrist, theta4, theta5):
     """theta6 from ``R6 = (R4 R5)^T wrist``: a vector normal to axis 6, turned into place."""
-    normal = np.cross(omega[5], [1.0, 0.0, 0.0])
+    normal = cross(omega[5], [1.0, 0.0, 0.0])
     if np.linalg.norm(normal) < 0.5:
-        normal = np.cross(omega[5], [0.0, 1.0, 0.0])
+        normal = cross(omega[5], [0.0, 1.0, 0.0])
     normal = normal / np.linalg.norm(normal)
     r45 = rotations_about(omega[3], theta4) @ rotations_about(omega[4], theta5)
     goal = (np.swapaxes(r45, -1, -2) @ wrist @ normal[:, None])[..., 0]
@@ -396,58 +414,53 @@ def _solve_three_parallel(chain, poses, free=False):
     omega, points, home = _lines(chain)
     centre = _meeting_point(omega, points, 4, 5)
     k = omega[1]
-    target = _targets(chain, poses, centre)
     m = len(poses)
-    q = np.zeros((m, 2, 2, 2, 6))
-    flags = np.zeros((m, 2, 2, 2), dtype=np.int64)
-    free_wrist = np.zeros((m, 2, 2, 2), dtype=bool)
-    kb = np.broadcast_to(k, (m, 3))
-    *minus_theta1, missed1, free1, _ = rotations_to_height(
-        kb, np.broadcast_to(omega[0], (m, 3)), target - points[0],
-        np.full(m, k @ (centre - points[0])))
-    for a, negative in enumerate(minus_theta1):
-        theta1 = -negative
-        reached = _rotate(omega[0], points[0], negative, target)  # the centre, joint 1 undone
-        # G = R1^T R_pose R_home^T = R(k, pitch) R5 R6.
-        g = (np.swapaxes(rotations_about(omega[0], theta1), -1, -2) @ poses[:, :3, :3]
-             @ home[:3, :3].T)
-        target6 = g @ omega[5]
-        # With axis 5 normal to k and to axis 6 (UR arms, the paper's), the sine of the angle
-        # between k and axis 6 is |k x axis 6|: exact at the straight wrist, where acos is not.
-        square = abs(omega[4] @ k) < GEOMETRY_TOLERANCE and abs(
-            omega[4] @ omega[5]) < GEOMETRY_TOLERANCE
-        *theta5s, missed5, _, _ = rotations_to_height(
-            kb, np.broadcast_to(omega[4], (m, 3)), np.broadcast_to(omega[5], (m, 3)),
-            target6 @ k, np.linalg.norm(np.cross(target6, k), axis=-1) if square else None)
-        for c, theta5 in enumerate(theta5s):
-            r5 = rotations_about(omega[4], theta5)
-            # R6^T R5^T k = G^T k, so R6 (G^T k) = R5^T k.
-            theta6, wrist_free = rotation_between(
-                np.broadcast_to(omega[5], (m, 3)), (np.swapaxes(g, -1, -2) @ k),
-                (np.swapaxes(r5, -1, -2) @ k))
-            r56 = r5 @ rotations_about(omega[5], theta6)
-            pitch_rotation = g @ np.swapaxes(r56, -1, -2)  # R(k, pitch)
-            if free:
-                pitch_rotation, theta6 = _mid_reach_pitch(omega, points, centre, reached, g, r5)
-            # e2 e3 e4 centre = reached, and R2 R3 R4 = R(k, pitch): joint 4's point goes to
-            joint4 = reached - (pitch_rotation @ (centre - points[3])[:, None])[..., 0]
-            delta = np.linalg.norm(joint4 - points[1], axis=-1)
-            *theta3s, missed3, _, double3 = rotations_to_distance(
-                np.broadcast_to(omega[2], (m, 3)), np.broadcast_to(points[3] - points[2], (m, 3)),
-                np.broadcast_to(points[1] - points[2], (m, 3)), delta)
-            for b, theta3 in enumerate(theta3s):
-                elbow = _rotate(omega[2], points[2], theta3, np.broadcast_to(points[3], (m, 3)))
-                theta2, _ = rotation_between(kb, elbow - points[1], joint4 - points[1])
-                r23 = rotations_about(omega[1], theta2) @ rotations_about(omega[2], theta3)
-                r4 = np.swapaxes(r23, -1, -2) @ pitch_rotation
-                normal = _normal_to(omega[3])
-                theta4, _ = rotation_between(np.broadcast_to(omega[3], (m, 3)),
-                                             np.broadcast_to(normal, (m, 3)),
-                                             (r4 @ normal[:, None])[..., 0])
-                q[:, a, b, c] = np.stack([theta1, theta2, theta3, theta4, theta5, theta6], -1)
-                flags[:, a, b, c] = _status(free1, double3 | (missed3 > 0), wrist_free)
-                free_wrist[:, a, b, c] = wrist_free
-    return q.reshape(m, 8, 6), flags.reshape(m, 8), free_wrist.reshape(m, 8)
+    target = _targets(chain, poses, centre)
+    *minus_theta1, _, free1, _ = rotations_to_height(
+        k, omega[0], target - points[0], np.full(m, k @ (centre - points[0])))
+    theta1 = -_roots(minus_theta1)
+    target, free1, poses = _twice(target, free1, poses)
+    reached = _rotate(omega[0], points[0], -theta1, target)  # the centre, joint 1 undone
+    # G = R1^T R_pose R_home^T = R(k, pitch) R5 R6.
+    g = (np.swapaxes(rotations_about(omega[0], theta1), -1, -2) @ poses[:, :3, :3]
+         @ home[:3, :3].T)
+    target6 = g @ omega[5]
+    # With axis 5 normal to k and to axis 6 (UR arms, the paper's), the sine of the angle
+    # between k and axis 6 is |k x axis 6|: exact at the straight wrist, where acos is not.
+    square = abs(omega[4] @ k) < GEOMETRY_TOLERANCE and abs(
+        omega[4] @ omega[5]) < GEOMETRY_TOLERANCE
+    *theta5s, _, _, _ = rotations_to_height(
+        k, omega[4], omega[5], target6 @ k,
+        np.linalg.norm(cross(target6, k), axis=-1) if square else None)
+    theta5 = _roots(theta5s)
+    theta1, reached, g, free1 = _twice(theta1, reached, g, free1)
+    r5 = rotations_about(omega[4], theta5)
+    # R6^T R5^T k = G^T k, so R6 (G^T k) = R5^T k.
+    theta6, wrist_free = rotation_between(omega[5], np.swapaxes(g, -1, -2) @ k,
+                                          np.swapaxes(r5, -1, -2) @ k)
+    r56 = r5 @ rotations_about(omega[5], theta6)
+    pitch_rotation = g @ np.swapaxes(r56, -1, -2)  # R(k, pitch)
+    if free:
+        pitch_rotation, theta6 = _mid_reach_pitch(omega, points, centre, reached, g, r5)
+    # e2 e3 e4 centre = reached, and R2 R3 R4 = R(k, pitch): joint 4's point goes to
+    joint4 = reached - (pitch_rotation @ (centre - points[3])[:, None])[..., 0]
+    *theta3s, missed3, _, double3 = rotations_to_distance(
+        omega[2], points[3] - points[2], points[1] - points[2],
+        np.linalg.norm(joint4 - points[1], axis=-1))
+    theta3 = _roots(theta3s)
+    theta1, theta5, theta6, joint4, pitch_rotation, free1, wrist_free, elbow_singular = _twice(
+        theta1, theta5, theta6, joint4, pitch_rotation, free1, wrist_free,
+        double3 | (missed3 > 0))
+    elbow = _rotate(omega[2], points[2], theta3, np.broadcast_to(points[3], joint4.shape))
+    theta2, _ = rotation_between(k, elbow - points[1], joint4 - points[1])
+    r23 = rotations_about(omega[1], theta2) @ rotations_about(omega[2], theta3)
+    r4 = np.swapaxes(r23, -1, -2) @ pitch_rotation
+    normal = _normal_to(omega[3])
+    theta4, _ = rotation_between(omega[3], normal, (r4 @ normal[:, None])[..., 0])
+    q = np.stack([theta1, theta2, theta3, theta4, theta5, theta6], -1)
+    order = (2, 0, 1)  # the roots went theta1, theta5, theta3: (elbow, wrist, shoulder, pose)
+    status = _status(free1, elbow_singular, wrist_free)
+    return _per_pose(q, m, order), _per_pose(status, m, order), _per_pose(wrist_free, m, order)
 
 
 def _mid_reach_pitch(omega, points, centre, reached, g, r5):
@@ -468,9 +481,9 @@ def _mid_reach_pitch(omega, points, centre, reached, g, r5):
 
 
 def _normal_to(axis):
-    normal = np.cross(axis, [1.0, 0.0, 0.0])
+    normal = cross(axis, [1.0, 0.0, 0.0])
     if np.linalg.norm(normal) < 0.5:
-        normal = np.cross(axis, [0.0, 1.0, 0.0])
+        normal = cross(axis, [0.0, 1.0, 0.0])
     return normal / np.linalg.norm(normal)
 
 

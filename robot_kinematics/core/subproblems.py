@@ -29,6 +29,14 @@ def _dot(a, b):
     return np.einsum('...i,...i->...', a, b)
 
 
+def cross(a, b) -> np.ndarray:
+    """Take ``a x b`` over the last axis (``numpy.cross`` costs 3x as much on small arrays)."""
+    a, b = np.asarray(a), np.asarray(b)
+    return np.stack([a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1],
+                     a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
+                     a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]], -1)
+
+
 def rotation_between(k, p, q) -> tuple[np.ndarray, np.ndarray]:
     """
     Subproblem 1: the rotation about ``k`` that takes ``p`` nearest ``q``.
@@ -39,7 +47,7 @@ def rotation_between(k, p, q) -> tuple[np.ndarray, np.ndarray]:
     """
     p_perp = p - _dot(k, p)[..., None] * k
     q_perp = q - _dot(k, q)[..., None] * k
-    sine, cosine = _dot(k, np.cross(p_perp, q_perp)), _dot(p_perp, q_perp)
+    sine, cosine = _dot(k, cross(p_perp, q_perp)), _dot(p_perp, q_perp)
     free = (_dot(p_perp, p_perp) < DEGENERATE) | (_dot(q_perp, q_perp) < DEGENERATE)
     return np.arctan2(sine, cosine), free
 
@@ -61,7 +69,7 @@ def rotations_to_height(h, k, p, d, sine=None):
     ``atan2(sine, c)`` instead.
     """
     p_perp = p - _dot(k, p)[..., None] * k
-    a, b = _dot(h, p_perp), _dot(h, np.cross(k, p))
+    a, b = _dot(h, p_perp), _dot(h, cross(k, p))
     c = d - _dot(h, k) * _dot(k, p)
     amplitude = np.hypot(a, b)
     free = amplitude * amplitude < DEGENERATE
