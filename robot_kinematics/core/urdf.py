@@ -187,7 +187,7 @@ def _write_dynamics(robot, arm: ThreeLinkArm) -> None:
     ElementTree.SubElement(robot, f'{{{PROJECT}}}gravity', value=_number(arm.gravity))
 
 
-def _read_dynamics(robot, joint_names) -> dict:
+def read_dynamics(robot, joint_names) -> dict:
     """Read the rotor inertias and gravity of :func:`_write_dynamics`; defaults if absent."""
     inertias = dict.fromkeys(joint_names, 0.0)
     for transmission in robot.findall('transmission'):
@@ -288,7 +288,7 @@ def three_link_from_urdf(text: str, max_length: int = MAX_DESCRIPTION_LENGTH) ->
     masses = tuple(_mass(link) for link in children)
     joint_names = tuple(joint.get('name') for joint in chain[:3])
     read = ThreeLinkArm(lengths=lengths, masses=masses, joint_names=joint_names,
-                        **_read_dynamics(robot, joint_names))
+                        **read_dynamics(robot, joint_names))
     expected = ElementTree.fromstring(three_link_urdf(read))
     expected_links = {link.get('name'): link for link in expected.findall('link')}
     for joint, wanted in zip(chain, _serial_chain(expected)):

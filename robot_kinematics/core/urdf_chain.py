@@ -18,7 +18,9 @@ import math
 import numpy as np
 
 from robot_kinematics.core.chain import SerialChain
-from robot_kinematics.core.urdf import MAX_DESCRIPTION_LENGTH, parse_description, vector
+from robot_kinematics.core.chain_dynamics import ChainInertia
+from robot_kinematics.core.urdf import MAX_DESCRIPTION_LENGTH, parse_description, read_dynamics
+from robot_kinematics.core.urdf import vector
 from robot_kinematics.core.validation import preview
 
 MAX_LINK_NAME_LENGTH = 4096
@@ -40,9 +42,11 @@ def origin_matrix(joint) -> np.ndarray:
 
 
 def chain_from_urdf(text: str, base: str | None = None, tip: str | None = None,
-                    max_length: int = MAX_DESCRIPTION_LENGTH) -> SerialChain:
+                    max_length: int = MAX_DESCRIPTION_LENGTH, inertia: bool = False):
     """
     Read the chain from ``base`` to ``tip`` of URDF ``text``.
+
+    With ``inertia``, also its bodies' inertia (:func:`chain_inertia_from_urdf`).
 
     Raises
     ------
@@ -89,7 +93,92 @@ def chain_from_urdf(text: str, base: str | None = None, tip: str | None = None,
             raise ValueError(f'no chain of joints leads from {preview(base)} to {preview(tip)}')
         path.append(parent_joint[link])
         link = path[-1].find('parent').get('link')
-    return _chain(list(reversed(path)), base, tip)
+    path.reverse()
+    chain = _chain(path, base, tip)
+    if not inertia:
+        return chain
+    return _inertia(robot, chain, path, parent_joint)
+
+
+def chain_inertia_from_urdf(text: str, base: str | None = None, tip: str | None = None,
+                            max_length: int = MAX_DESCRIPTION_LENGTH):
+    """
+    Read the chain from ``base`` to ``tip`` with its bodies' inertia, rotors and gravity.
+
+    Body i is the child link of joint i and every link fixed to it (through
+    fixed joints, or joints off the chain held at zero), their ``<inertial>``
+    combined about the common centre of mass; rotor inertias are each joint's
+    ``drake:rotor_inertia`` times its ``drake:gear_ratio`` squared, gravity the
+    description's ``robot_kinematics:gravity`` along -z (standard gravity when
+    absent). Returns a :class:`~robot_kinematics.core.chain_dynamics.ChainInertia`.
+    """
+    return chain_from_urdf(text, base, tip, max_length, inertia=True)
+
+
+def _inertia(robot, chain, path, parent_joint):
+    links = {link.get('name'): link for link in robot.findall('link')}
+    children = {}
+    for joint in parent_joint.values():
+        children.setdefault(joint.find('parent').get('link'), []).append(joint)
+    movable = [joint for joint in path if joint.get('type') != 'fixed']
+    following = {joint.get('name'): later for joint, later in zip(movable, movable[1:])}
+    masses, centres, inertias = [], [], []
+    for joint in movable:
+        stop = following.get(joint.get('name'))
+        parts = []
+        stack = [(joint.find('child').get('link'), np.eye(4))]
+        while stack:
+            name, placement = stack.pop()
+            parts.append(_link_inertia(links[name], placement))
+            for child in children.get(name, []):
+                if child is not stop:
+                    stack.append((child.find('child').get('link'),
+                                  placement @ origin_matrix(child)))
+        mass, centre, inertia = _combined(parts)
+        masses.append(mass)
+        centres.append(tuple(centre.tolist()))
+        inertias.append(tuple(inertia.ravel().tolist()))
+    dynamics = read_dynamics(robot, chain.joint_names)
+    return ChainInertia(chain, tuple(masses), tuple(centres), tuple(inertias),
+                        dynamics['actuator_inertias'], (0.0, 0.0, -dynamics['gravity']))
+
+
+def _link_inertia(link, placement: np.ndarray):
+    """Read a link's mass, centre (m) and inertia about it (kg m^2) in ``placement``'s frame."""
+    inertial = link.find('inertial')
+    if inertial is None or inertial.find('mass') is None:
+        return 0.0, np.zeros(3), np.zeros((3, 3))
+    try:
+        mass = float(inertial.find('mass').get('value', ''))
+        element = inertial.find('inertia')
+        values = {name: float(element.get(name, '0')) if element is not None else 0.0
+                  for name in ('ixx', 'ixy', 'ixz', 'iyy', 'iyz', 'izz')}
+    except ValueError:
+        raise ValueError(f'link {preview(link.get("name"))}: an inertial must hold '
+                         f'numbers') from None
+    if not (math.isfinite(mass) and 0.0 <= mass <= 1e5) or not all(
+            math.isfinite(v) and abs(v) <= 1e5 for v in values.values()):
+        raise ValueError(f'link {preview(link.get("name"))}: mass from 0 to 1e5 kg and inertia '
+                         f'entries up to 1e5 kg m^2, got {mass:g}')
+    frame = placement @ origin_matrix(inertial)
+    tensor = np.array([[values['ixx'], values['ixy'], values['ixz']],
+                       [values['ixy'], values['iyy'], values['iyz']],
+                       [values['ixz'], values['iyz'], values['izz']]])
+    rotation = frame[:3, :3]
+    return mass, frame[:3, 3], rotation @ tensor @ rotation.T
+
+
+def _combined(parts):
+    """One body of several: total mass, common centre, inertia about it (parallel axes)."""
+    mass = sum(part[0] for part in parts)
+    if mass == 0.0:
+        return 0.0, np.zeros(3), np.zeros((3, 3))
+    centre = sum(part[0] * part[1] for part in parts) / mass
+    inertia = np.zeros((3, 3))
+    for part_mass, part_centre, part_inertia in parts:
+        r = part_centre - centre
+        inertia += part_inertia + part_mass * (r @ r * np.eye(3) - np.outer(r, r))
+    return mass, centre, inertia
 
 
 def _chain(path: list, base: str, tip: str) -> SerialChain:

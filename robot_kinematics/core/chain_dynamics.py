@@ -1,0 +1,187 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+r"""
+The paper's six torque terms for any serial chain with inertials (SPEC 4).
+
+Units: rad, rad/s, rad/s^2, kg, m, kg m^2, N m. With ``M(q)`` the joint-space
+inertia matrix, ``Gamma`` its Christoffel symbols, ``g(q)`` gravity and ``J``
+the rotor inertias reflected to the joints, joint i's torque is
+
+.. math::
+
+    \tau_i = M_{ii} \ddot q_i + \sum_{j \ne i} M_{ij} \ddot q_j + J_i \ddot q_i
+           + \sum_j \Gamma_{ijj} \dot q_j^2 + \sum_{j \ne k} \Gamma_{ijk} \dot q_j \dot q_k
+           + g_i
+
+(effective, coupling and actuator inertia, centripetal, Coriolis, gravity).
+Every part comes from one recursive Newton-Euler pass (``rnea``) over a batch
+of cases: ``g = rnea(q, 0, 0)``; column j of ``M`` is ``rnea(q, 0, e_j)``
+without gravity; the centripetal part is ``sum_j rnea(q, qd_j e_j, 0)``
+without gravity; the Coriolis part is ``rnea(q, qd, 0)`` without gravity less
+the centripetal part. Vectorised over samples and cases at once.
+
+Body ``i`` is the child link of joint ``i`` with everything fixed to it: links
+on fixed joints, and links beyond joints off the chain, held at zero, ride on
+it as payload (so do bodies beyond the tip, on the last body).
+"""
+
+from dataclasses import dataclass
+import math
+
+import numpy as np
+import numpy.typing as npt
+
+from robot_kinematics.core.chain import rotations_about, SerialChain
+from robot_kinematics.core.dynamics import TorqueTerms
+from robot_kinematics.core.subproblems import cross
+from robot_kinematics.core.validation import rows
+
+BLOCK_SIZE = 4096
+"""Samples per pass (each carries 2n + 2 cases)."""
+
+
+@dataclass(frozen=True)
+class ChainInertia:
+    """
+    A chain with the inertia of each body, its rotors and gravity.
+
+    Attributes
+    ----------
+    chain : SerialChain
+    masses : tuple of float
+        Mass of body i (the child link of joint i and its payload), kg.
+    centres : tuple of tuple
+        Its centre of mass in joint i's frame, m.
+    inertias : tuple of tuple
+        Its rotational inertia about the centre of mass, joint i's frame axes,
+        row-major 3x3, kg m^2.
+    rotor_inertias : tuple of float
+        Rotor inertia reflected to joint i (times the gear ratio squared), kg m^2.
+    gravity : tuple of float
+        Gravity in the base frame, m/s^2.
+
+    """
+
+    chain: SerialChain
+    masses: tuple[float, ...]
+    centres: tuple[tuple[float, float, float], ...]
+    inertias: tuple[tuple[float, ...], ...]
+    rotor_inertias: tuple[float, ...]
+    gravity: tuple[float, float, float] = (0.0, 0.0, -9.80665)
+
+    def __post_init__(self):
+        n = self.chain.n_joints
+        if not (len(self.masses) == len(self.centres) == len(self.inertias)
+                == len(self.rotor_inertias) == n):
+            raise ValueError(f'a chain of {n} joints needs {n} bodies and rotor inertias')
+        if not all(math.isfinite(m) and m >= 0.0 for m in self.masses):
+            raise ValueError(f'masses must be finite and >= 0 kg, got {self.masses}')
+
+
+def _rnea(model: ChainInertia, q, qd, qdd, gravity_on):
+    """
+    Inverse dynamics of rows of ``q, qd, qdd`` (K, n), gravity where ``gravity_on`` (K,).
+
+    The bodies' velocities and accelerations run outwards in each body's frame,
+    the forces back inwards; joint i's torque is its axis' share of the moment.
+    """
+    chain = model.chain
+    n, count = chain.n_joints, len(q)
+    axes = np.array(chain.axes)
+    origins = chain.origin_matrices
+    rotations = np.einsum('iab,kibc->kiac', origins[:, :3, :3], rotations_about(axes, q))
+    offsets = origins[:, :3, 3]
+    masses = np.array(model.masses)
+    centres = np.array(model.centres)
+    inertias = np.array(model.inertias).reshape(n, 3, 3)
+    omega = np.zeros((count, 3))
+    alpha = np.zeros((count, 3))
+    linear = np.where(gravity_on[:, None], -np.array(model.gravity), 0.0)
+    forces, moments = [], []
+    for i in range(n):
+        into = np.swapaxes(rotations[:, i], -1, -2)  # base-ward frame to frame i
+        spin = axes[i] * qd[:, i, None]
+        linear = np.einsum('kab,kb->ka', into, linear + cross(alpha, offsets[i])
+                           + cross(omega, cross(omega, offsets[i])))
+        omega_in = np.einsum('kab,kb->ka', into, omega)
+        alpha = (np.einsum('kab,kb->ka', into, alpha) + cross(omega_in, spin)
+                 + axes[i] * qdd[:, i, None])
+        omega = omega_in + spin
+        centre_acceleration = (linear + cross(alpha, centres[i])
+                               + cross(omega, cross(omega, centres[i])))
+        forces.append(masses[i] * centre_acceleration)
+        moments.append(alpha @ inertias[i].T + cross(omega, omega @ inertias[i].T))
+    torque = np.empty((count, n))
+    force, moment = np.zeros((count, 3)), np.zeros((count, 3))
+    for i in reversed(range(n)):
+        if i + 1 < n:
+            outward = rotations[:, i + 1]
+            force = np.einsum('kab,kb->ka', outward, force)
+            moment = np.einsum('kab,kb->ka', outward, moment) + cross(offsets[i + 1], force)
+        moment = moment + moments[i] + cross(centres[i], forces[i])
+        force = force + forces[i]
+        torque[:, i] = moment @ axes[i]
+    return torque
+
+
+def chain_torque_terms(model: ChainInertia, q: npt.ArrayLike, qd: npt.ArrayLike,
+                       qdd: npt.ArrayLike) -> TorqueTerms:
+    """
+    Split the joint torques of samples into the six terms of the module docstring.
+
+    Parameters
+    ----------
+    model : ChainInertia
+        The chain and its bodies (``urdf_chain.chain_inertia_from_urdf``).
+    q, qd, qdd : array_like, shape (N, n)
+        Joint angles, rates and accelerations: rad, rad/s, rad/s^2.
+
+    Returns
+    -------
+    TorqueTerms
+        Each term (N, n), N m; ``total`` is inverse dynamics plus ``J qdd``.
+
+    """
+    n = model.chain.n_joints
+    q, qd, qdd = (rows(values, name, n) for values, name in ((q, 'q'), (qd, 'qd'),
+                                                             (qdd, 'qdd')))
+    if not len(q) == len(qd) == len(qdd):
+        raise ValueError(f'q, qd and qdd must hold as many samples, got {len(q)}, {len(qd)} '
+                         f'and {len(qdd)}')
+    parts = [_terms_block(model, q[s:s + BLOCK_SIZE], qd[s:s + BLOCK_SIZE],
+                          qdd[s:s + BLOCK_SIZE]) for s in range(0, len(q), BLOCK_SIZE)]
+    return TorqueTerms(*(np.concatenate(arrays) for arrays in zip(*parts)))
+
+
+def _terms_block(model, q, qd, qdd):
+    samples, n = q.shape
+    cases = 2 * n + 2
+    eye = np.eye(n)
+    rates = np.zeros((cases, samples, n))
+    accelerations = np.zeros((cases, samples, n))
+    accelerations[1:n + 1] = eye[:, None, :]                      # columns of M
+    rates[n + 1:2 * n + 1] = eye[:, None, :] * qd[None]          # qd_j e_j
+    rates[2 * n + 1] = qd                                        # C(q, qd) qd
+    gravity_on = np.zeros((cases, samples), dtype=bool)
+    gravity_on[0] = True
+    torque = _rnea(model, np.broadcast_to(q, (cases, samples, n)).reshape(-1, n),
+                   rates.reshape(-1, n), accelerations.reshape(-1, n),
+                   gravity_on.reshape(-1)).reshape(cases, samples, n)
+    mass = np.moveaxis(torque[1:n + 1], 0, -1)  # (N, n, n), column j from case 1 + j
+    diagonal = np.einsum('kii->ki', mass)
+    effective = diagonal * qdd
+    coupling = np.einsum('kij,kj->ki', mass, qdd) - effective
+    actuator = np.array(model.rotor_inertias) * qdd
+    centripetal = torque[n + 1:2 * n + 1].sum(axis=0)
+    coriolis = torque[2 * n + 1] - centripetal
+    return effective, coupling, actuator, centripetal, coriolis, torque[0]
+
+
+def chain_mass_matrix(model: ChainInertia, q: npt.ArrayLike) -> np.ndarray:
+    """Find the joint-space inertia matrices ``M(q)`` (N, n, n), kg m^2 (rotors left out)."""
+    n = model.chain.n_joints
+    q = rows(q, 'q', n)
+    samples = len(q)
+    torque = _rnea(model, np.repeat(q, n, axis=0), np.zeros((samples * n, n)),
+                   np.tile(np.eye(n), (samples, 1)), np.zeros(samples * n, dtype=bool))
+    return np.swapaxes(torque.reshape(samples, n, n), -1, -2)

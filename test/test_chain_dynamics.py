@@ -1,0 +1,116 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+The six torque terms of any URDF chain, against the paper's closed form and Pinocchio.
+
+Arms with inertials: the 3-link arm's URDF, and the UR5e and Puma 560 tables with inertials
+drawn at random (mass, centre, a positive-definite inertia per link, and a payload on a
+fixed link beyond the tip), so that no term can vanish by symmetry.
+"""
+
+import pathlib
+
+import numpy as np
+import pinocchio
+import pytest
+from robot_kinematics.core.chain_dynamics import chain_mass_matrix, chain_torque_terms
+from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
+from robot_kinematics.core.models import ThreeLinkArm
+from robot_kinematics.core.urdf_chain import chain_inertia_from_urdf
+from test_urdf import configuration
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+STATES = 1000
+
+
+def with_inertials(name: str, seed: int) -> str:
+    """Write the arm's URDF with a random inertial on every link and a payload beyond tool0."""
+    rng = np.random.default_rng(seed)
+    text = (ROOT / 'urdf' / 'robots' / f'{name}.urdf').read_text()
+
+    def inertial():
+        root = rng.normal(size=(3, 3))
+        tensor = root @ root.T * 0.05 + 0.01 * np.eye(3)
+        xyz = ' '.join(f'{v:.6f}' for v in rng.uniform(-0.1, 0.1, 3))
+        rpy = ' '.join(f'{v:.6f}' for v in rng.uniform(-1.0, 1.0, 3))
+        entries = ' '.join(f'{k}="{tensor[i, j]:.8f}"' for k, (i, j) in (
+            ('ixx', (0, 0)), ('ixy', (0, 1)), ('ixz', (0, 2)), ('iyy', (1, 1)), ('iyz', (1, 2)),
+            ('izz', (2, 2))))
+        return (f'<inertial><origin xyz="{xyz}" rpy="{rpy}" /><mass value='
+                f'"{rng.uniform(0.5, 8.0):.6f}" /><inertia {entries} /></inertial>')
+
+    for k in range(1, 7):
+        text = text.replace(f'<link name="link_{k}">', f'<link name="link_{k}">{inertial()}')
+    payload = (f'<link name="payload">{inertial()}</link><joint name="payload_joint" '
+               f'type="fixed"><parent link="tool0" /><child link="payload" />'
+               f'<origin xyz="0 0 0.05" rpy="0 0 0" /></joint></robot>')
+    return text.replace('</robot>', payload)
+
+
+def states(rng, n):
+    return rng.uniform(-np.pi, np.pi, (STATES, n)), *rng.uniform(-2.0, 2.0, (2, STATES, n))
+
+
+def test_the_three_link_arm_through_its_urdf_is_the_papers_closed_form(rng):
+    model = chain_inertia_from_urdf((ROOT / 'urdf' / 'three_link_arm.urdf').read_text())
+    q, qd, qdd = states(rng, 3)
+    general, closed = chain_torque_terms(model, q, qd, qdd), joint_torque_terms(
+        ThreeLinkArm(), q, qd, qdd)
+    for name in TERM_NAMES:
+        np.testing.assert_allclose(getattr(general, name), getattr(closed, name), rtol=0,
+                                   atol=1e-12, err_msg=name)
+
+
+@pytest.mark.parametrize('name, seed', [('ur5e', 1), ('puma560', 2)])
+def test_every_term_equals_pinocchios_split(name, seed, rng):
+    text = with_inertials(name, seed)
+    model = chain_inertia_from_urdf(text, tip='payload')
+    pin_model = pinocchio.buildModelFromXML(text)
+    rotors = rng.uniform(0.0, 0.5, 6)
+    pin_model.armature = rotors
+    pin_model.gravity.linear = np.array(model.gravity)  # the URDF gives none: standard gravity
+    model = type(model)(model.chain, model.masses, model.centres, model.inertias,
+                        tuple(rotors), model.gravity)
+    data = pin_model.createData()
+    q, qd, qdd = states(rng, 6)
+    terms = chain_torque_terms(model, q, qd, qdd)
+    mass = chain_mass_matrix(model, q)
+    zero = np.zeros(6)
+    for k in range(0, STATES, 10):
+        pq = configuration(pin_model, q[k])
+        pin_mass = pinocchio.crba(pin_model, data, pq)
+        pin_mass = np.triu(pin_mass) + np.triu(pin_mass, 1).T - np.diag(rotors)
+        gravity = pinocchio.computeGeneralizedGravity(pin_model, data, pq).copy()
+        velocity = pinocchio.rnea(pin_model, data, pq, qd[k], zero) - gravity
+        centripetal = sum(pinocchio.rnea(pin_model, data, pq, qd[k, j] * np.eye(6)[j], zero)
+                          - gravity for j in range(6))
+        np.testing.assert_allclose(mass[k], pin_mass, rtol=0, atol=1e-9)
+        np.testing.assert_allclose(terms.gravity[k], gravity, rtol=0, atol=1e-9)
+        np.testing.assert_allclose(terms.centripetal[k], centripetal, rtol=0, atol=1e-9)
+        np.testing.assert_allclose(terms.coriolis[k], velocity - centripetal, rtol=0, atol=1e-9)
+        np.testing.assert_allclose(terms.effective_inertia[k], np.diag(pin_mass) * qdd[k],
+                                   rtol=0, atol=1e-9)
+        np.testing.assert_allclose(terms.coupling_inertia[k],
+                                   pin_mass @ qdd[k] - np.diag(pin_mass) * qdd[k], rtol=0,
+                                   atol=1e-9)
+        # Pinocchio's rnea adds the armature times qdd, as the actuator term does.
+        np.testing.assert_allclose(terms.total[k], pinocchio.rnea(pin_model, data, pq, qd[k],
+                                                                  qdd[k]), rtol=0, atol=1e-9)
+
+
+def test_power_balances_the_rate_of_kinetic_energy_along_a_smooth_move():
+    """d/dt (qd^T (M + J) qd / 2) = qd . (tau - g), by central differences of a sine move."""
+    model = chain_inertia_from_urdf(with_inertials('ur5e', 3), tip='payload')
+    time = np.linspace(0.0, 2.0, 4001)
+    step = time[1] - time[0]
+    phase = np.arange(6)[None, :]
+    q = 0.8 * np.sin(1.3 * time[:, None] + phase)
+    qd = 0.8 * 1.3 * np.cos(1.3 * time[:, None] + phase)
+    qdd = -0.8 * 1.3 ** 2 * np.sin(1.3 * time[:, None] + phase)
+    inertia = chain_mass_matrix(model, q) + np.diag(model.rotor_inertias)
+    energy = 0.5 * np.einsum('ki,kij,kj->k', qd, inertia, qd)
+    terms = chain_torque_terms(model, q, qd, qdd)
+    power = np.einsum('ki,ki->k', qd, terms.total - terms.gravity)
+    rate = (energy[2:] - energy[:-2]) / (2 * step)
+    np.testing.assert_allclose(rate, power[1:-1], rtol=0,
+                               atol=1e-5 * np.abs(power).max())
