@@ -95,13 +95,17 @@ def _arm(args):
     if args.urdf is None:
         return SixLinkArm()
     from robot_kinematics.core.urdf_chain import chain_from_urdf
+    return chain_from_urdf(_read_text(args.urdf), args.base, args.tip)
+
+
+def _read_text(path: str) -> str:
+    """Read a description file, one line of error when it cannot be read."""
     try:
-        with open(args.urdf, encoding='utf-8') as file:
-            text = file.read(MAX_DESCRIPTION_LENGTH + 1)
+        with open(path, encoding='utf-8') as file:
+            return file.read(MAX_DESCRIPTION_LENGTH + 1)
     except (OSError, UnicodeDecodeError) as error:
-        raise ValueError(f'cannot read {args.urdf[:200]!r}: '
+        raise ValueError(f'cannot read {path[:200]!r}: '
                          f'{getattr(error, "strerror", None) or error}') from None
-    return chain_from_urdf(text, args.base, args.tip)
 
 
 def _chain_of(arm):
@@ -205,17 +209,62 @@ def _trajectory(args):
     return report.table(header, [[float(v) for v in row] for row in rows], '{:.4f}')
 
 
+MAX_STATES_LENGTH = 100_000_000
+"""Longest ``--states`` text read, characters (about 100,000 samples of six joints)."""
+
+
+def _states(args, n_joints: int):
+    """Read ``--states`` JSON (``q_rad``, ``qd_rad_s``, ``qdd_rad_s2``, optional ``time_s``)."""
+    try:
+        if args.states == '-':
+            text = sys.stdin.read(MAX_STATES_LENGTH + 1)
+        else:
+            with open(args.states, encoding='utf-8') as file:
+                text = file.read(MAX_STATES_LENGTH + 1)
+    except (OSError, UnicodeDecodeError) as error:
+        raise ValueError(f'cannot read {args.states[:200]!r}: '
+                         f'{getattr(error, "strerror", None) or error}') from None
+    if len(text) > MAX_STATES_LENGTH:
+        raise ValueError(f'--states holds more than {MAX_STATES_LENGTH} characters')
+    try:
+        states = json.loads(text)
+        arrays = [np.asarray(states[key], dtype=np.float64)
+                  for key in ('q_rad', 'qd_rad_s', 'qdd_rad_s2')]
+    except (ValueError, KeyError, TypeError) as error:
+        raise ValueError(f'--states must be JSON with q_rad, qd_rad_s and qdd_rad_s2 '
+                         f'(N x {n_joints} each): {str(error)[:100]}') from None
+    return arrays, states.get('time_s')
+
+
 def _torques(args):
-    move = _move(args)
-    terms = joint_torque_terms(ThreeLinkArm(), move.q, move.qd, move.qdd)
+    if args.urdf is not None:
+        from robot_kinematics.core.chain_dynamics import chain_torque_terms
+        from robot_kinematics.core.urdf_chain import chain_inertia_from_urdf
+        if args.states is None:
+            raise ValueError('with --urdf give --states FILE or - (JSON: q_rad, qd_rad_s, '
+                             'qdd_rad_s2)')
+        model = chain_inertia_from_urdf(_read_text(args.urdf), args.base, args.tip)
+        (q, qd, qdd), time = _states(args, model.chain.n_joints)
+        terms = chain_torque_terms(model, q, qd, qdd)
+        names = model.chain.joint_names
+        time = None if time is None else np.asarray(time, dtype=np.float64)
+    else:
+        move = _move(args)
+        terms = joint_torque_terms(ThreeLinkArm(), move.q, move.qd, move.qdd)
+        names, time = ThreeLinkArm().joint_names, move.time
     if args.json:
-        return {'time_s': move.time.tolist(), 'joint_names': list(ThreeLinkArm().joint_names),
-                'terms_n_m': {name: getattr(terms, name).tolist() for name in TERM_NAMES},
-                'total_n_m': terms.total.tolist()}
+        result = {'joint_names': list(names),
+                  'terms_n_m': {name: getattr(terms, name).tolist() for name in TERM_NAMES},
+                  'total_n_m': terms.total.tolist()}
+        return result if time is None else {'time_s': time.tolist(), **result}
+    if not 1 <= args.joint <= len(names):
+        raise ValueError(f'--joint must be 1 to {len(names)}')
+    if time is None:
+        time = np.arange(len(terms.total), dtype=np.float64)
     joint = args.joint - 1
     header = ['t (s)'] + [f'{name} (N m)' for name in TERM_NAMES] + ['total (N m)']
     rows = [[float(t)] + [float(getattr(terms, name)[k, joint]) for name in TERM_NAMES]
-            + [float(terms.total[k, joint])] for k, t in enumerate(move.time)]
+            + [float(terms.total[k, joint])] for k, t in enumerate(time)]
     return f'joint {args.joint} torque terms\n' + report.table(header, rows, '{:.4f}')
 
 
@@ -296,7 +345,13 @@ def build_parser() -> argparse.ArgumentParser:
     _add_line_flags(trajectory)
     torques = commands.add_parser('torques', help='per-term joint torques along the move')
     _add_line_flags(torques)
-    torques.add_argument('--joint', type=int, choices=(1, 2, 3), default=2,
+    torques.add_argument('--urdf', metavar='FILE', help='the arm of this URDF, with its '
+                         "inertials (default: the paper's 3-link arm along its line)")
+    torques.add_argument('--base', metavar='LINK', help='base link (default: the root)')
+    torques.add_argument('--tip', metavar='LINK', help='tip link (default: the one leaf)')
+    torques.add_argument('--states', metavar='FILE', help='with --urdf: JSON q_rad, qd_rad_s, '
+                         "qdd_rad_s2 (N x n), and time_s; '-' reads stdin")
+    torques.add_argument('--joint', type=int, default=2,
                          help='joint shown in the table (1-based)')
     max_speed = commands.add_parser('max-speed', help='the fastest straight line within '
                                     'joint torque limits (3-link arm)')

@@ -225,3 +225,19 @@ def test_inspect_names_the_geometry_class_and_the_papers_arm():
 def test_bad_urdf_command_lines_give_one_line(args, words):
     done = run(*args)
     assert done.returncode == 2 and len(done.stderr.splitlines()) == 1 and words in done.stderr
+
+
+def test_trajectory_json_piped_into_torques_of_the_urdf_is_the_closed_form_breakdown():
+    """Issue 17.6: the general Newton-Euler split of the 3-link URDF, fed the line's states."""
+    line = run('trajectory', '--speed', '1.0', '--period', '0.02', '--json')
+    piped = subprocess.run([sys.executable, '-m', 'robot_kinematics', 'torques', '--urdf',
+                            str(ROOT / 'urdf' / 'three_link_arm.urdf'), '--states', '-',
+                            '--json'], input=line.stdout, capture_output=True, text=True,
+                           timeout=60)
+    assert piped.returncode == 0, piped.stderr
+    general = json.loads(piped.stdout)
+    closed = run_json('torques', '--speed', '1.0', '--period', '0.02')
+    assert general['time_s'] == closed['time_s']
+    for name, values in closed['terms_n_m'].items():
+        np.testing.assert_allclose(general['terms_n_m'][name], values, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(general['total_n_m'], closed['total_n_m'], rtol=0, atol=1e-9)
