@@ -175,3 +175,36 @@ def chain_jacobian(chain: SerialChain, q: npt.ArrayLike) -> tuple[np.ndarray, np
     z, o = np.stack(axes, -1), np.stack(origins, -1)
     linear = np.cross(z, pose[..., :3, 3, None] - o, axisa=-2, axisb=-2, axisc=-2)
     return pose, np.concatenate([linear, z], axis=-2)
+
+
+def tip_acceleration(chain: SerialChain, q: npt.ArrayLike, qd: npt.ArrayLike,
+                     qdd: npt.ArrayLike) -> np.ndarray:
+    r"""
+    Find the tip's linear and angular acceleration (..., 6), base frame: ``J qdd + J' qd``.
+
+    Outwards over the joints, in the base frame: ``omega_i = omega_{i-1} + z_i qd_i``,
+    ``alpha_i = alpha_{i-1} + z_i qdd_i + omega_{i-1} x z_i qd_i``; a point ``r`` fixed in
+    the last body accelerates by ``alpha x r + omega x (omega x r)`` about each joint origin,
+    summed as the chain of origins. With ``qdd = 0`` this is the bias ``dJ/dt qd`` that a
+    Cartesian path's joint accelerations need. Units: m/s^2, rad/s^2.
+    """
+    n = chain.n_joints
+    q, qd, qdd = (finite_array(v, name, (n,))
+                  for v, name in ((q, 'q'), (qd, 'qd'), (qdd, 'qdd')))
+    rotations = rotations_about(np.array(chain.axes), q)
+    lead = np.broadcast_shapes(q.shape, qd.shape, qdd.shape)[:-1]
+    frame = np.broadcast_to(np.eye(3), lead + (3, 3))
+    origin = np.zeros(lead + (3,))
+    omega, alpha, linear = (np.zeros(lead + (3,)) for _ in range(3))
+    for k, (matrix, axis) in enumerate(zip(chain.origin_matrices, np.array(chain.axes))):
+        step = frame @ matrix[:3, 3]
+        linear = linear + np.cross(alpha, step) + np.cross(omega, np.cross(omega, step))
+        origin = origin + step
+        frame = frame @ matrix[:3, :3]
+        z = frame @ axis
+        alpha = alpha + z * qdd[..., k, None] + np.cross(omega, z * qd[..., k, None])
+        omega = omega + z * qd[..., k, None]
+        frame = frame @ rotations[..., k, :, :]
+    step = frame @ chain.tip_matrix[:3, 3]
+    linear = linear + np.cross(alpha, step) + np.cross(omega, np.cross(omega, step))
+    return np.concatenate([linear, alpha], axis=-1)

@@ -140,6 +140,30 @@ def straight_line(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
         the workspace or crossing a singularity, naming the first bad sample.
 
     """
+    start, end, length, duration, time, (sigma, rate, curvature) = sampled_profile(
+        start, end, peak_speed, period, profile, max_samples)
+    direction = (end - start) / length
+    position = start + (length * sigma)[:, None] * direction
+    velocity = (length / duration * rate)[:, None] * direction
+    acceleration = (length / duration ** 2 * curvature)[:, None] * direction
+    try:
+        q = arm3.joint_angles(arm, position, elbow)
+        qd, qdd = arm3.joint_rates(arm, q, velocity, acceleration)
+    except SampleError as error:
+        raise SampleError(error.index, f'the path leaves the usable workspace at '
+                          f't = {time[error.index]:g} s: {error}') from None
+    return LineTrajectory(time, position, velocity, acceleration, q, qd, qdd)
+
+
+def sampled_profile(start, end, peak_speed: float, period: float, profile: str,
+                    max_samples: int):
+    """
+    Check a line's timing and sample its speed profile every ``period`` s.
+
+    Returns ``(start, end, length, duration, time, (sigma, sigma', sigma''))``:
+    the end points as arrays, m; the length, m; the duration, s; the sample
+    times, s (the last at the duration); the profile in normalised time.
+    """
     start, end, length, duration = _segment(start, end, peak_speed, profile)
     if not (np.isfinite(period) and period > 0.0):
         raise ValueError(f'period must be a finite time > 0 s, got {period}')
@@ -152,15 +176,4 @@ def straight_line(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
                          f'({max_samples})')
     n_steps = int(np.ceil(duration / period - 1e-9))
     time = np.minimum(np.arange(n_steps + 1) * period, duration)
-    sigma, rate, curvature, _ = profile_shape(profile, time / duration)
-    direction = (end - start) / length
-    position = start + (length * sigma)[:, None] * direction
-    velocity = (length / duration * rate)[:, None] * direction
-    acceleration = (length / duration ** 2 * curvature)[:, None] * direction
-    try:
-        q = arm3.joint_angles(arm, position, elbow)
-        qd, qdd = arm3.joint_rates(arm, q, velocity, acceleration)
-    except SampleError as error:
-        raise SampleError(error.index, f'the path leaves the usable workspace at '
-                          f't = {time[error.index]:g} s: {error}') from None
-    return LineTrajectory(time, position, velocity, acceleration, q, qd, qdd)
+    return start, end, length, duration, time, profile_shape(profile, time / duration)[:3]

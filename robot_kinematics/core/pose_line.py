@@ -1,0 +1,155 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+r"""
+Cartesian straight lines of a 6-joint URDF arm: the tool on a segment, its orientation slerped.
+
+Units: m, rad, s. From the start configuration's pose ``(p_0, R_0)`` to the end pose
+``(p_1, R_1)``, at normalised time ``s = sigma(t / T)`` of the speed profile
+(``core/trajectory.py``, peak tool speed set):
+
+.. math::
+
+    p(s) = p_0 + s (p_1 - p_0), \quad R(s) = R_0 \, R(u, s \theta), \quad
+    R_0^T R_1 = R(u, \theta)
+
+(the shortest rotation, ``theta`` in [0, pi]). The joints follow by IK at every sample on the
+branch that continues from the start configuration (the valid solution nearest the previous
+sample), their rates by the Jacobian: ``J qd = (v, omega)`` and ``J qdd = (a, alpha) - dJ/dt
+qd``, where ``omega = R_0 u theta sigma' / T`` and ``alpha = R_0 u theta sigma'' / T^2``. Both
+parts share ``s``, so on a fixed path twice the peak speed gives the same joint values, twice
+the rates and four times the accelerations: the x4 law.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from robot_kinematics.core.angles import wrap_to_pi
+from robot_kinematics.core.chain import chain_forward_kinematics, chain_jacobian
+from robot_kinematics.core.chain import rotations_about, SerialChain, tip_acceleration
+from robot_kinematics.core.ik6 import IKStatus, solve_ik
+from robot_kinematics.core.trajectory import MAX_SAMPLES, sampled_profile
+from robot_kinematics.core.validation import finite_array, SampleError
+
+LARGEST_STEP = 0.5
+"""Largest change of any joint between two samples on one branch, rad: a larger one means
+the branch does not continue (a singularity it cannot pass, or too coarse a period)."""
+
+WORST_CONDITION = 1e8
+"""Largest condition number of the Jacobian at a sample: beyond it the rates are refused."""
+
+
+@dataclass(frozen=True)
+class PoseLine:
+    """
+    A sampled Cartesian line.
+
+    Attributes
+    ----------
+    time : numpy.ndarray, shape (N,)
+        Sample times, s.
+    position : numpy.ndarray, shape (N, 3)
+        Tool point, m, base frame.
+    rotation : numpy.ndarray, shape (N, 3, 3)
+        Tool orientation, base frame.
+    q, qd, qdd : numpy.ndarray, shape (N, 6)
+        Joint angles, rates and accelerations, rad, rad/s, rad/s^2.
+
+    """
+
+    time: np.ndarray
+    position: np.ndarray
+    rotation: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+
+
+def axis_angle(rotation: np.ndarray) -> tuple[np.ndarray, float]:
+    """Find the unit axis and the angle in [0, pi] of a rotation (``x`` for no rotation)."""
+    skew = np.array([rotation[2, 1] - rotation[1, 2], rotation[0, 2] - rotation[2, 0],
+                     rotation[1, 0] - rotation[0, 1]])
+    angle = float(np.arctan2(0.5 * np.linalg.norm(skew), 0.5 * (np.trace(rotation) - 1.0)))
+    if angle < 1e-12:
+        return np.array([1.0, 0.0, 0.0]), 0.0
+    if np.pi - angle < 1e-6:  # near a half turn: the symmetric part holds the axis
+        symmetric = 0.5 * (rotation + np.eye(3))
+        axis = symmetric[np.argmax(np.diag(symmetric))]
+        return axis / np.linalg.norm(axis), angle
+    return skew / np.linalg.norm(skew), angle
+
+
+def pose_line(chain: SerialChain, start_q: npt.ArrayLike, end_pose: npt.ArrayLike,
+              peak_speed: float, period: float, profile: str = 'quintic',
+              max_samples: int = MAX_SAMPLES) -> PoseLine:
+    """
+    Sample the Cartesian line from configuration ``start_q`` to ``end_pose`` (4x4).
+
+    Raises
+    ------
+    SampleError
+        Naming the first sample and the reason where the line leaves the
+        workspace, meets a joint limit or crosses a singularity the branch
+        cannot pass; ValueError for a bad parameter.
+
+    """
+    if chain.n_joints != 6:
+        raise ValueError(f'a Cartesian line needs a 6-joint chain, got {chain.n_joints}')
+    start_q = finite_array(start_q, 'start_q', (6,))
+    end_pose = finite_array(end_pose, 'end_pose', (4, 4))
+    start_pose = chain_forward_kinematics(chain, start_q)
+    start, end, length, duration, time, (sigma, rate, curvature) = sampled_profile(
+        start_pose[:3, 3], end_pose[:3, 3], peak_speed, period, profile, max_samples)
+    direction = (end - start) / length
+    axis, angle = axis_angle(start_pose[:3, :3].T @ end_pose[:3, :3])
+    position = start + (length * sigma)[:, None] * direction
+    rotation = start_pose[:3, :3] @ rotations_about(axis, angle * sigma)
+    poses = np.zeros((len(time), 4, 4))
+    poses[:, :3, :3], poses[:, :3, 3], poses[:, 3, 3] = rotation, position, 1.0
+    q = _follow_branch(chain, start_q, poses, time)
+    spin = start_pose[:3, :3] @ axis * angle
+    twist = np.concatenate([(length * rate / duration)[:, None] * direction,
+                            (rate / duration)[:, None] * spin], axis=-1)
+    accelerations = np.concatenate([(length * curvature / duration ** 2)[:, None] * direction,
+                                    (curvature / duration ** 2)[:, None] * spin], axis=-1)
+    _, jacobian = chain_jacobian(chain, q)
+    condition = np.linalg.cond(jacobian)
+    bad = np.flatnonzero(~(condition < WORST_CONDITION))
+    if bad.size:
+        k = int(bad[0])
+        raise SampleError(k, f'the line crosses a singularity at t = {time[k]:g} s (sample '
+                          f'{k}: the condition number of the Jacobian is {condition[k]:.3g})')
+    qd = np.linalg.solve(jacobian, twist[..., None])[..., 0]
+    bias = tip_acceleration(chain, q, qd, np.zeros_like(qd))
+    qdd = np.linalg.solve(jacobian, (accelerations - bias)[..., None])[..., 0]
+    return PoseLine(time, position, rotation, q, qd, qdd)
+
+
+def _follow_branch(chain, start_q, poses, time):
+    """Take the IK solution at each pose nearest the previous sample's, from ``start_q``."""
+    solutions = solve_ik(chain, poses, wrap=False)
+    q = np.empty((len(poses), 6))
+    previous = start_q
+    for k in range(len(poses)):
+        gaps = wrap_to_pi(solutions.q[k] - previous)
+        size = np.where(solutions.valid[k], np.abs(gaps).max(axis=-1), np.inf)
+        best = int(np.argmin(size))
+        if not np.isfinite(size[best]):
+            reason = IKStatus(int(solutions.status[k].min())).name.lower().replace('_', ' ')
+            raise SampleError(k, f'the line leaves the reachable poses at t = {time[k]:g} s '
+                              f'(sample {k}: {reason})')
+        if size[best] > LARGEST_STEP:
+            raise SampleError(k, f'the branch from the start does not continue at t = '
+                              f'{time[k]:g} s (sample {k}: the nearest solution is '
+                              f'{size[best]:.3g} rad away; a singularity or too long a period)')
+        previous = previous + gaps[best]
+        q[k] = previous
+    for joint, low, high in chain.limited_joints:
+        outside = np.flatnonzero((q[:, joint] < low) | (q[:, joint] > high))
+        if outside.size:
+            k = int(outside[0])
+            raise SampleError(k, f'the line meets the limit of joint {joint + 1} at t = '
+                              f'{time[k]:g} s (sample {k}: {q[k, joint]:.6g} rad, limits '
+                              f'{low:g} to {high:g})')
+    return q

@@ -1,0 +1,75 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""Cartesian lines of a 6-joint URDF arm: on the segment, slerped, continuous, and the x4 law."""
+
+import pathlib
+
+import numpy as np
+import pytest
+from robot_kinematics.core import forward_kinematics
+from robot_kinematics.core.chain_dynamics import chain_torque_terms
+from robot_kinematics.core.pose_line import pose_line
+from robot_kinematics.core.urdf_chain import chain_from_urdf, chain_inertia_from_urdf
+from robot_kinematics.core.validation import SampleError
+from test_chain_dynamics import with_inertials
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+UR5E = chain_from_urdf((ROOT / 'urdf' / 'robots' / 'ur5e.urdf').read_text())
+START = np.array([0.3, -1.2, 1.4, -0.6, 1.1, 0.4])
+
+
+def end_pose():
+    """Place the end 0.3 m from START's pose, turned 0.6 rad about the tool's z axis."""
+    start = forward_kinematics(UR5E, START)
+    c, s = np.cos(0.6), np.sin(0.6)
+    turn = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    pose = start.copy()
+    pose[:3, :3] = start[:3, :3] @ turn
+    pose[:3, 3] += [0.1, 0.2, -0.2]
+    return pose
+
+
+def test_the_tool_follows_the_segment_and_the_shortest_rotation():
+    line = pose_line(UR5E, START, end_pose(), 0.25, 0.004)
+    fk = forward_kinematics(UR5E, line.q)
+    np.testing.assert_allclose(fk[:, :3, 3], line.position, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(fk[:, :3, :3], line.rotation, rtol=0, atol=1e-9)
+    start, end = forward_kinematics(UR5E, START), end_pose()
+    np.testing.assert_allclose(line.q[0], START, atol=1e-9)
+    np.testing.assert_allclose(fk[-1], end, atol=1e-9)
+    offset = line.position - start[:3, 3]
+    direction = (end[:3, 3] - start[:3, 3]) / np.linalg.norm(end[:3, 3] - start[:3, 3])
+    assert np.abs(offset - np.outer(offset @ direction, direction)).max() < 1e-12
+    # The rates are the time derivatives of the angles (central differences).
+    step = line.time[1] - line.time[0]
+    np.testing.assert_allclose((line.q[2:-1] - line.q[:-3]) / (2 * step), line.qd[1:-2],
+                               rtol=0, atol=1e-4)
+    np.testing.assert_allclose((line.qd[2:-1] - line.qd[:-3]) / (2 * step), line.qdd[1:-2],
+                               rtol=0, atol=1e-3)
+
+
+def test_twice_the_speed_quadruples_the_inertial_and_velocity_terms_and_keeps_gravity():
+    """Issue 17.3: the x4 law on the UR5e with inertials, on a fixed path."""
+    model = chain_inertia_from_urdf(with_inertials('ur5e', 4), tip='payload')
+    model = type(model)(UR5E, model.masses, model.centres, model.inertias,
+                        (0.1, 0.2, 0.1, 0.05, 0.05, 0.02), model.gravity)
+    slow = pose_line(UR5E, START, end_pose(), 0.25, 0.004)
+    fast = pose_line(UR5E, START, end_pose(), 0.5, 0.002)
+    np.testing.assert_allclose(fast.q, slow.q, rtol=0, atol=1e-12)
+    slow_terms, fast_terms = (chain_torque_terms(model, line.q, line.qd, line.qdd)
+                              for line in (slow, fast))
+    for name in ('effective_inertia', 'coupling_inertia', 'actuator_inertia', 'centripetal',
+                 'coriolis'):
+        expected = 4.0 * getattr(slow_terms, name)
+        np.testing.assert_allclose(getattr(fast_terms, name), expected, rtol=0,
+                                   atol=1e-9 * np.abs(expected).max(), err_msg=name)
+    np.testing.assert_allclose(fast_terms.gravity, slow_terms.gravity, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize('shift, words', [((3.0, 0.0, 0.0), 'leaves the reachable poses')])
+def test_a_line_out_of_the_workspace_is_refused_naming_the_sample(shift, words):
+    pose = end_pose()
+    pose[:3, 3] += shift
+    with pytest.raises(SampleError, match=words) as error:
+        pose_line(UR5E, START, pose, 0.25, 0.004)
+    assert error.value.index > 0 and 'sample' in str(error.value)
