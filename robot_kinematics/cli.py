@@ -67,15 +67,17 @@ def _joints(args, name: str, required: bool = True):
     if degrees is not None:
         return np.radians(degrees)
     if required:
-        raise ValueError(f'give --{name} (rad) or --{name}-deg')
+        raise ValueError(f'give --{name.replace("_", "-")} (rad) or '
+                         f'--{name.replace("_", "-")}-deg')
     return None
 
 
 def _add_joint_flags(parser, name: str, count: int, help_text: str):
     group = parser.add_mutually_exclusive_group()
-    group.add_argument(f'--{name}', type=float, nargs=count, metavar='RAD',
+    flag = name.replace('_', '-')
+    group.add_argument(f'--{flag}', type=float, nargs=count, metavar='RAD',
                        help=help_text + ', rad')
-    group.add_argument(f'--{name}-deg', type=float, nargs=count, metavar='DEG',
+    group.add_argument(f'--{flag}-deg', type=float, nargs=count, metavar='DEG',
                        help=help_text + ', deg')
 
 
@@ -195,7 +197,29 @@ def _move(args):
                          args.profile, args.elbow)
 
 
+def _pose_line(args):
+    """Sample the Cartesian line of ``--urdf`` from ``--start-joints`` to the end pose."""
+    from robot_kinematics.core.pose_line import pose_line
+    chain = _arm(args)
+    start = _joints(args, 'start_joints')
+    if args.end_position is None or args.end_quaternion is None:
+        raise ValueError('with --urdf give --end-position X Y Z and --end-quaternion X Y Z W')
+    end = pose_matrices(args.end_position, args.end_quaternion)
+    return chain, pose_line(chain, start, end, args.speed, args.period, args.profile)
+
+
 def _trajectory(args):
+    if args.urdf is not None:
+        chain, line = _pose_line(args)
+        result = {'time_s': line.time.tolist(), 'position_m': line.position.tolist(),
+                  'quaternion_xyzw': quaternions_from_matrices(line.rotation).tolist(),
+                  'joint_names': list(chain.joint_names), 'q_rad': line.q.tolist(),
+                  'qd_rad_s': line.qd.tolist(), 'qdd_rad_s2': line.qdd.tolist()}
+        if args.json:
+            return result
+        header = ['t (s)'] + [f'q{i} (deg)' for i in range(1, 7)]
+        rows = [[float(t), *map(float, np.degrees(q))] for t, q in zip(line.time, line.q)]
+        return report.table(header, rows, '{:.4f}')
     move = _move(args)
     if args.json:
         return {'time_s': move.time.tolist(), 'position_m': move.position.tolist(),
@@ -341,8 +365,18 @@ def build_parser() -> argparse.ArgumentParser:
         sub.add_argument('--base', metavar='LINK', help='base link (default: the root)')
         sub.add_argument('--tip', metavar='LINK', help='tip link (default: the one leaf)')
 
-    trajectory = commands.add_parser('trajectory', help='straight-line move of the 3-link arm')
+    trajectory = commands.add_parser('trajectory', help='straight-line move of the 3-link arm, '
+                                     'or a Cartesian line of a 6-joint --urdf arm')
     _add_line_flags(trajectory)
+    trajectory.add_argument('--urdf', metavar='FILE', help='a 6-joint arm: the line from '
+                            '--start-joints to the end pose, orientation slerped')
+    trajectory.add_argument('--base', metavar='LINK', help='base link (default: the root)')
+    trajectory.add_argument('--tip', metavar='LINK', help='tip link (default: the one leaf)')
+    _add_joint_flags(trajectory, 'start_joints', 6, 'with --urdf: the start configuration')
+    trajectory.add_argument('--end-position', type=float, nargs=3, metavar='M',
+                            help='with --urdf: the end tool position, m')
+    trajectory.add_argument('--end-quaternion', type=float, nargs=4,
+                            metavar=('X', 'Y', 'Z', 'W'), help='with --urdf: the end orientation')
     torques = commands.add_parser('torques', help='per-term joint torques along the move')
     _add_line_flags(torques)
     torques.add_argument('--urdf', metavar='FILE', help='the arm of this URDF, with its '

@@ -241,3 +241,18 @@ def test_trajectory_json_piped_into_torques_of_the_urdf_is_the_closed_form_break
     for name, values in closed['terms_n_m'].items():
         np.testing.assert_allclose(general['terms_n_m'][name], values, rtol=0, atol=1e-9)
     np.testing.assert_allclose(general['total_n_m'], closed['total_n_m'], rtol=0, atol=1e-9)
+
+
+def test_trajectory_of_a_urdf_arm_is_a_line_with_its_orientations():
+    start = [0.3, -1.2, 1.4, -0.6, 1.1, 0.4]
+    pose = run_json('fk', '--urdf', UR5E, '--joints', *map(str, start))
+    end = np.array(pose['position_m']) + [0.1, 0.05, -0.1]
+    line = run_json('trajectory', '--urdf', UR5E, '--start-joints', *map(str, start),
+                    '--end-position', *map(str, end), '--end-quaternion',
+                    *map(str, pose['quaternion_xyzw']), '--speed', '0.5', '--period', '0.02')
+    assert set(line) >= {'time_s', 'position_m', 'quaternion_xyzw', 'q_rad', 'qd_rad_s',
+                         'qdd_rad_s2', 'joint_names'}
+    np.testing.assert_allclose(line['position_m'][-1], end, atol=1e-12)
+    np.testing.assert_allclose(np.abs(line['quaternion_xyzw']), np.abs(
+        [pose['quaternion_xyzw']] * len(line['time_s'])), atol=1e-9)  # no turn: a fixed one
+    np.testing.assert_allclose(line['q_rad'][0], start, atol=1e-9)
