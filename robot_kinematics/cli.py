@@ -293,9 +293,21 @@ def _torques(args):
 
 
 def _max_speed(args):
-    limit = max_peak_speed(ThreeLinkArm(), args.start, args.end, args.torque_limits,
-                           args.profile, args.elbow, args.samples)
-    record = report.speed_limit_record(limit, args.torque_limits, args.profile, args.elbow)
+    if args.urdf is not None:
+        from robot_kinematics.core.speed_limit import max_line_speed
+        from robot_kinematics.core.urdf_chain import chain_inertia_from_urdf
+        if args.end_position is None or args.end_quaternion is None:
+            raise ValueError('with --urdf give --start-joints, --end-position and '
+                             '--end-quaternion')
+        model = chain_inertia_from_urdf(_read_text(args.urdf), args.base, args.tip)
+        limit = max_line_speed(model, _joints(args, 'start_joints'),
+                               pose_matrices(args.end_position, args.end_quaternion),
+                               args.torque_limits, args.profile, args.samples)
+    else:
+        limit = max_peak_speed(ThreeLinkArm(), args.start, args.end, args.torque_limits,
+                               args.profile, args.elbow, args.samples)
+    record = report.speed_limit_record(limit, args.torque_limits, args.profile,
+                                       None if args.urdf else args.elbow)
     return record if args.json else report.speed_limit_text(record)
 
 
@@ -389,8 +401,17 @@ def build_parser() -> argparse.ArgumentParser:
                          help='joint shown in the table (1-based)')
     max_speed = commands.add_parser('max-speed', help='the fastest straight line within '
                                     'joint torque limits (3-link arm)')
-    max_speed.add_argument('--torque-limits', type=float, nargs=3, metavar='NM', required=True,
-                           help='largest |torque| of joints 1, 2, 3, N m')
+    max_speed.add_argument('--torque-limits', type=float, nargs='+', metavar='NM',
+                           required=True, help='largest |torque| of each joint, N m')
+    max_speed.add_argument('--urdf', metavar='FILE', help='a 6-joint arm with inertials: its '
+                           'Cartesian line from --start-joints to the end pose')
+    max_speed.add_argument('--base', metavar='LINK', help='base link (default: the root)')
+    max_speed.add_argument('--tip', metavar='LINK', help='tip link (default: the one leaf)')
+    _add_joint_flags(max_speed, 'start_joints', 6, 'with --urdf: the start configuration')
+    max_speed.add_argument('--end-position', type=float, nargs=3, metavar='M',
+                           help='with --urdf: the end tool position, m')
+    max_speed.add_argument('--end-quaternion', type=float, nargs=4,
+                           metavar=('X', 'Y', 'Z', 'W'), help='with --urdf: the end orientation')
     for flag, default in (('--start', paper.LINE_START), ('--end', paper.LINE_END)):
         max_speed.add_argument(flag, type=float, nargs=3, metavar='M', default=default,
                                help=f"{flag[2:]} point, m (default: the paper's)")

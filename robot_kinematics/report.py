@@ -93,8 +93,9 @@ def speed_limit_record(limit, torque_limits, profile: str, elbow: str) -> dict:
 def speed_limit_text(record: dict) -> str:
     """Format :func:`speed_limit_record` as two sentences."""
     limits = ', '.join(f'{v:g}' for v in record['torque_limits_nm'])
+    elbow = '' if record['elbow'] is None else f", elbow {record['elbow']}"
     return (f"fastest peak tool speed: {record['peak_speed_m_s']:.6f} m/s "
-            f"({record['profile']} profile, elbow {record['elbow']}, limits {limits} N m)\n"
+            f"({record['profile']} profile{elbow}, limits {limits} N m)\n"
             f"it binds at joint {record['binding_joint']}, t = {record['time_s']:.4f} s, "
             f"tau = {record['torque_nm']:.4f} N m")
 

@@ -256,3 +256,19 @@ def test_trajectory_of_a_urdf_arm_is_a_line_with_its_orientations():
     np.testing.assert_allclose(np.abs(line['quaternion_xyzw']), np.abs(
         [pose['quaternion_xyzw']] * len(line['time_s'])), atol=1e-9)  # no turn: a fixed one
     np.testing.assert_allclose(line['q_rad'][0], start, atol=1e-9)
+
+
+def test_max_speed_of_a_urdf_line_binds_one_joint_at_its_limit(tmp_path):
+    import test_chain_dynamics
+    urdf = tmp_path / 'ur5e_inertial.urdf'
+    urdf.write_text(test_chain_dynamics.with_inertials('ur5e', 5))
+    start = [0.3, -1.2, 1.4, -0.6, 1.1, 0.4]
+    pose = run_json('fk', '--urdf', UR5E, '--joints', *map(str, start))
+    end = np.array(pose['position_m']) + [0.1, 0.05, -0.1]
+    limits = ['150', '150', '150', '28', '28', '28']
+    result = run_json('max-speed', '--urdf', str(urdf), '--tip', 'payload', '--start-joints',
+                      *map(str, start), '--end-position', *map(str, end), '--end-quaternion',
+                      *map(str, pose['quaternion_xyzw']), '--torque-limits', *limits)
+    assert result['elbow'] is None and result['peak_speed_m_s'] > 0.0
+    assert abs(result['torque_nm']) == pytest.approx(
+        float(limits[result['binding_joint'] - 1]), rel=1e-9)

@@ -73,3 +73,36 @@ def test_a_line_out_of_the_workspace_is_refused_naming_the_sample(shift, words):
     with pytest.raises(SampleError, match=words) as error:
         pose_line(UR5E, START, pose, 0.25, 0.004)
     assert error.value.index > 0 and 'sample' in str(error.value)
+
+
+def test_the_fastest_line_within_torque_limits_is_bisection_on_the_full_breakdown():
+    """Issue 17.4: tau = G + k^2 R for a 6-joint line, against bisection on the peak speed."""
+    from robot_kinematics.core.speed_limit import max_line_speed
+    model = chain_inertia_from_urdf(with_inertials('ur5e', 5), tip='payload')
+    model = type(model)(UR5E, model.masses, model.centres, model.inertias, (0.1,) * 6,
+                        model.gravity)
+    reference = chain_torque_terms(model, *_rates(pose_line(UR5E, START, end_pose(), 0.25,
+                                                            1.0 / 400)))
+    limits = np.abs(reference.gravity).max(axis=0) * 1.5 + 2.0
+    limit = max_line_speed(model, START, end_pose(), limits, samples=401)
+
+    def within(speed):
+        line = pose_line(UR5E, START, end_pose(), speed, _period(speed))
+        return (np.abs(chain_torque_terms(model, *_rates(line)).total) <= limits).all()
+
+    low, high = 1e-3, 20.0
+    for _ in range(60):
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if within(middle) else (low, middle)
+    assert limit.peak_speed == pytest.approx(low, rel=1e-9)
+
+
+def _rates(line):
+    return line.q, line.qd, line.qdd
+
+
+def _period(speed):
+    """Give the period of max_line_speed's 401 steps of normalised time at this speed."""
+    from robot_kinematics.core.trajectory import move_duration
+    start = forward_kinematics(UR5E, START)[:3, 3]
+    return move_duration(start, end_pose()[:3, 3], speed) / 401

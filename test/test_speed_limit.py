@@ -88,7 +88,7 @@ def test_limits_gravity_alone_breaks_give_a_clear_error():
 
 
 @pytest.mark.parametrize('limits, words', [
-    ((100.0, 0.0, 40.0), 'torque_limits must be three torques > 0'),
+    ((100.0, 0.0, 40.0), 'torque_limits must be 3 torques > 0'),
     ((100.0, float('nan'), 40.0), 'torque_limits'),
     ((100.0, 80.0), 'torque_limits'),
 ])

@@ -25,8 +25,11 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
+from robot_kinematics.core.chain import chain_forward_kinematics
+from robot_kinematics.core.chain_dynamics import chain_torque_terms
 from robot_kinematics.core.dynamics import joint_torque_terms
 from robot_kinematics.core.models import ThreeLinkArm
+from robot_kinematics.core.pose_line import pose_line
 from robot_kinematics.core.trajectory import MAX_SAMPLES, move_duration, straight_line
 from robot_kinematics.core.validation import finite_array
 
@@ -94,23 +97,72 @@ def max_peak_speed(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
         joint, the point and the torque), or for a bad argument.
 
     """
-    limits = finite_array(torque_limits, 'torque_limits', (3,))
-    if not ((limits > 0.0) & (limits <= MAX_TORQUE)).all():
-        raise ValueError(f'torque_limits must be three torques > 0 and at most {MAX_TORQUE:g} '
-                         f'N m, got {limits.tolist()}')
-    if not (isinstance(samples, (int, np.integer)) and 2 <= samples < MAX_SAMPLES):
-        raise ValueError(f'samples must be an integer in [2, {MAX_SAMPLES}), got {samples}')
+    limits = _limits(torque_limits, 3, samples)
     duration = move_duration(start, end, REFERENCE_SPEED, profile)
     move = straight_line(arm, start, end, REFERENCE_SPEED, duration / samples, profile, elbow,
                          max_samples=samples + 1)
     terms = joint_torque_terms(arm, move.q, move.qd, move.qdd)
-    gravity = terms.gravity
-    rest = terms.total - gravity
+    return fastest(terms.gravity, terms.total - terms.gravity, limits, move.time,
+                   move.position)
+
+
+def max_line_speed(model, start_q: npt.ArrayLike, end_pose: npt.ArrayLike,
+                   torque_limits: npt.ArrayLike, profile: str = 'quintic',
+                   samples: int = SAMPLES) -> SpeedLimit:
+    """
+    Find the highest peak tool speed of a 6-joint arm's Cartesian line within torque limits.
+
+    The line of :func:`~robot_kinematics.core.pose_line.pose_line` from
+    ``start_q`` to ``end_pose`` keeps its shape in normalised time too, so
+    ``tau = G + k^2 R`` and the bound of the module docstring hold unchanged.
+
+    Parameters
+    ----------
+    model : ChainInertia
+        The arm with its inertials (``urdf_chain.chain_inertia_from_urdf``).
+    start_q : array_like, shape (6,)
+        The start configuration, rad.
+    end_pose : array_like, shape (4, 4)
+        The end tool pose, base frame.
+    torque_limits : array_like, shape (6,)
+        Largest torque magnitude of each joint, N m.
+    profile, samples
+        As for :func:`max_peak_speed`.
+
+    """
+    limits = _limits(torque_limits, model.chain.n_joints, samples)
+    start = chain_forward_kinematics(model.chain, start_q)[:3, 3]
+    duration = move_duration(start, np.asarray(end_pose)[:3, 3], REFERENCE_SPEED, profile)
+    line = pose_line(model.chain, start_q, end_pose, REFERENCE_SPEED, duration / samples,
+                     profile, max_samples=samples + 1)
+    terms = chain_torque_terms(model, line.q, line.qd, line.qdd)
+    return fastest(terms.gravity, terms.total - terms.gravity, limits, line.time,
+                   line.position)
+
+
+def _limits(torque_limits, n_joints: int, samples) -> np.ndarray:
+    limits = finite_array(torque_limits, 'torque_limits', (n_joints,))
+    if not ((limits > 0.0) & (limits <= MAX_TORQUE)).all():
+        raise ValueError(f'torque_limits must be {n_joints} torques > 0 and at most '
+                         f'{MAX_TORQUE:g} N m, got {limits.tolist()}')
+    if not (isinstance(samples, (int, np.integer)) and 2 <= samples < MAX_SAMPLES):
+        raise ValueError(f'samples must be an integer in [2, {MAX_SAMPLES}), got {samples}')
+    return limits
+
+
+def fastest(gravity: np.ndarray, rest: np.ndarray, limits: np.ndarray, time: np.ndarray,
+            position: np.ndarray) -> SpeedLimit:
+    """
+    Solve the closed-form bound of the module docstring on sampled torques.
+
+    ``gravity`` and ``rest`` (N, n) are ``G`` and ``R`` at :data:`REFERENCE_SPEED`,
+    sampled at ``time`` (s) with the tool at ``position`` (m).
+    """
     over = np.abs(gravity) > limits
     if over.any():
         k, i = np.argwhere(over)[0]
         raise ValueError(f'gravity alone needs {gravity[k, i]:.6g} N m at joint {i + 1} at '
-                         f'{np.round(move.position[k], 6).tolist()} m, beyond its limit of '
+                         f'{np.round(position[k], 6).tolist()} m, beyond its limit of '
                          f'{limits[i]:g} N m: no speed is fast or slow enough')
     with np.errstate(divide='ignore', invalid='ignore'):
         bound = np.where(rest > 0.0, (limits - gravity) / rest,
@@ -120,5 +172,5 @@ def max_peak_speed(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
         raise ValueError('the move needs no torque beyond gravity; no speed limit binds')
     scale = float(np.sqrt(bound[k, i]))
     return SpeedLimit(peak_speed=REFERENCE_SPEED * scale, joint=int(i),
-                      time=float(move.time[k] / scale),
+                      time=float(time[k] / scale),
                       torque=float(gravity[k, i] + bound[k, i] * rest[k, i]))
