@@ -81,6 +81,21 @@ def _add_joint_flags(parser, name: str, count: int, help_text: str):
                        help=help_text + ', deg')
 
 
+def _add_urdf_flags(parser, help_text: str):
+    parser.add_argument('--urdf', metavar='FILE', help=help_text)
+    parser.add_argument('--base', metavar='LINK', help='base link (default: the root)')
+    parser.add_argument('--tip', metavar='LINK', help='tip link (default: the one leaf)')
+
+
+def _add_pose_line_flags(parser):
+    """Add the start and end flags of a 6-joint arm's Cartesian line (with ``--urdf``)."""
+    _add_joint_flags(parser, 'start_joints', 6, 'with --urdf: the start configuration')
+    parser.add_argument('--end-position', type=float, nargs=3, metavar='M',
+                        help='with --urdf: the end tool position, m')
+    parser.add_argument('--end-quaternion', type=float, nargs=4, metavar=('X', 'Y', 'Z', 'W'),
+                        help='with --urdf: the end orientation')
+
+
 def _add_line_flags(parser):
     parser.add_argument('--start', type=float, nargs=3, metavar='M', default=paper.LINE_START,
                         help='start point, m (default: the paper P1)')
@@ -372,46 +387,29 @@ def build_parser() -> argparse.ArgumentParser:
     inspect = commands.add_parser('inspect', help="a URDF chain's joints, limits, axis "
                                   'geometry and IK method')
     for sub in (fk, ik, inspect):
-        sub.add_argument('--urdf', metavar='FILE', help='the arm of this URDF (default: the '
-                         "paper's 6-link arm)")
-        sub.add_argument('--base', metavar='LINK', help='base link (default: the root)')
-        sub.add_argument('--tip', metavar='LINK', help='tip link (default: the one leaf)')
+        _add_urdf_flags(sub, "the arm of this URDF (default: the paper's 6-link arm)")
 
     trajectory = commands.add_parser('trajectory', help='straight-line move of the 3-link arm, '
                                      'or a Cartesian line of a 6-joint --urdf arm')
     _add_line_flags(trajectory)
-    trajectory.add_argument('--urdf', metavar='FILE', help='a 6-joint arm: the line from '
-                            '--start-joints to the end pose, orientation slerped')
-    trajectory.add_argument('--base', metavar='LINK', help='base link (default: the root)')
-    trajectory.add_argument('--tip', metavar='LINK', help='tip link (default: the one leaf)')
-    _add_joint_flags(trajectory, 'start_joints', 6, 'with --urdf: the start configuration')
-    trajectory.add_argument('--end-position', type=float, nargs=3, metavar='M',
-                            help='with --urdf: the end tool position, m')
-    trajectory.add_argument('--end-quaternion', type=float, nargs=4,
-                            metavar=('X', 'Y', 'Z', 'W'), help='with --urdf: the end orientation')
+    _add_urdf_flags(trajectory, 'a 6-joint arm: the line from --start-joints to the end pose, '
+                    'orientation slerped')
+    _add_pose_line_flags(trajectory)
     torques = commands.add_parser('torques', help='per-term joint torques along the move')
     _add_line_flags(torques)
-    torques.add_argument('--urdf', metavar='FILE', help='the arm of this URDF, with its '
-                         "inertials (default: the paper's 3-link arm along its line)")
-    torques.add_argument('--base', metavar='LINK', help='base link (default: the root)')
-    torques.add_argument('--tip', metavar='LINK', help='tip link (default: the one leaf)')
+    _add_urdf_flags(torques, "the arm of this URDF, with its inertials (default: the paper's "
+                    '3-link arm along its line)')
     torques.add_argument('--states', metavar='FILE', help='with --urdf: JSON q_rad, qd_rad_s, '
                          "qdd_rad_s2 (N x n), and time_s; '-' reads stdin")
     torques.add_argument('--joint', type=int, default=2,
                          help='joint shown in the table (1-based)')
     max_speed = commands.add_parser('max-speed', help='the fastest straight line within '
-                                    'joint torque limits (3-link arm)')
+                                    'joint torque limits (3-link arm, or --urdf)')
     max_speed.add_argument('--torque-limits', type=float, nargs='+', metavar='NM',
                            required=True, help='largest |torque| of each joint, N m')
-    max_speed.add_argument('--urdf', metavar='FILE', help='a 6-joint arm with inertials: its '
-                           'Cartesian line from --start-joints to the end pose')
-    max_speed.add_argument('--base', metavar='LINK', help='base link (default: the root)')
-    max_speed.add_argument('--tip', metavar='LINK', help='tip link (default: the one leaf)')
-    _add_joint_flags(max_speed, 'start_joints', 6, 'with --urdf: the start configuration')
-    max_speed.add_argument('--end-position', type=float, nargs=3, metavar='M',
-                           help='with --urdf: the end tool position, m')
-    max_speed.add_argument('--end-quaternion', type=float, nargs=4,
-                           metavar=('X', 'Y', 'Z', 'W'), help='with --urdf: the end orientation')
+    _add_urdf_flags(max_speed, 'a 6-joint arm with inertials: its Cartesian line from '
+                    '--start-joints to the end pose')
+    _add_pose_line_flags(max_speed)
     for flag, default in (('--start', paper.LINE_START), ('--end', paper.LINE_END)):
         max_speed.add_argument(flag, type=float, nargs=3, metavar='M', default=default,
                                help=f"{flag[2:]} point, m (default: the paper's)")
