@@ -171,6 +171,7 @@ def test_max_speed_with_limits_gravity_breaks_exits_2_in_one_line():
       '--joints', '0', '0', '0', '0', '0', '0'), 'not both'),
     (('trajectory', '--speed', '1e9'), 'at a peak speed of 1e+09 m/s the move lasts'),
     (('max-speed', '--torque-limits', '1e308', '1e308', '1e308'), 'at most 1e+09 N m'),
+    (('trajectory', '--period', '0.000001'), 'needs 2651652 samples'),  # 15.15: not 2.652e+06
 ])
 def test_bad_command_lines_give_one_line_on_stderr_and_status_2(args, words):
     """Issue 15.12: tracebacks, a silently ignored pose, a misnamed cause, NumPy warnings."""

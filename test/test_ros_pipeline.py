@@ -594,3 +594,20 @@ def test_playback_follows_the_simulated_clock(client_node, launch):
         for entity in (clock, publisher):
             client_node.destroy_publisher(entity)
         client_node.destroy_subscription(stream.subscription)
+
+
+def test_a_looped_playback_is_logged_once(client_node, launch):
+    """Issue 15.15: with loop_playback (display.launch.py) every loop logged 'publishing'."""
+    node = launch('dynamics_node', '-r', '__node:=loop_dynamics', '-r',
+                  'joint_trajectory:=/loop/trajectory', '-r', 'joint_torques:=/loop/torques',
+                  '-p', 'loop_playback:=true', '-p', 'playback_rate:=20.0', alias='loop')
+    stream = ros_client.TorqueCollector(client_node, '/loop/torques')
+    try:
+        ros_client.wait_until(client_node, lambda: stream.subscription.get_publisher_count(),
+                              TIMEOUT, 'the looping node')
+        publish(client_node, trajectory(client_node), topic='/loop/trajectory')
+        stream.wait_for(9, TIMEOUT)  # three points, three times
+    finally:
+        client_node.destroy_subscription(stream.subscription)
+    text = node.log_path.read_text()
+    assert text.count('publishing the torques of a 3-point trajectory') == 1, text
