@@ -170,6 +170,7 @@ def test_the_wheel_environment_puts_this_prefix_first_and_drops_other_pythons():
     assert parts[0] == prefix_lib and parts[-1] == '/opt/outer/lib'
     assert changed['PYTHONPATH'] == '/home/me/tools'
     assert entry.wheel_environment(changed) is None  # once in it, no restart
+    assert entry.wheel_environment(dict(os.environ)) is None  # nor in the venv's own
 
 
 def test_a_node_started_by_another_prefixs_ros2_serves(client_node, ros_domain):

@@ -43,8 +43,9 @@ def wheel_environment(environ: dict) -> dict | None:
     ``LD_LIBRARY_PATH`` and restarts Python, once per environment: a node
     started by a ``ros2`` of another prefix inherits that prefix's finished
     start-up, without this environment's ``lib/`` (where robot_kinematics_msgs
-    is). Its libraries then go first, and ``PYTHONPATH`` folders of another
-    Python version (a sourced ``/opt/ros``) are dropped. Outside a pip
+    is). Where one of its library folders is missing they all go first, and
+    ``PYTHONPATH`` folders of another Python version (a sourced ``/opt/ros``)
+    are dropped; the venv's own start-up (every folder there) is left alone. Outside a pip
     environment (a colcon or apt install, whose setup files set the paths)
     nothing changes.
     """
@@ -58,7 +59,7 @@ def wheel_environment(environ: dict) -> dict | None:
     python_path = [part for part in environ.get('PYTHONPATH', '').split(os.pathsep) if part]
     foreign = [part for part in python_path
                if re.search(r'python\d+\.\d+', part) and version not in part]
-    if have[:len(ours)] == ours and not foreign:
+    if set(ours) <= set(have) and not foreign:
         return None
     changed = dict(environ, LD_LIBRARY_PATH=os.pathsep.join(
         ours + [part for part in have if part not in ours]))
