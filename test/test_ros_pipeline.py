@@ -20,7 +20,7 @@ from robot_kinematics import paper
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.trajectory import straight_line
-from robot_kinematics.ros import client as ros_client
+from robot_kinematics.ros import client as ros_client, processes
 from robot_kinematics.ros.conversions import (duration_from_seconds, nanoseconds,
                                               profile_terms, time_from_nanoseconds)
 from robot_kinematics.ros.qos import LATCHED, STREAM, VOLATILE
@@ -598,16 +598,20 @@ def test_playback_follows_the_simulated_clock(client_node, launch):
 
 def test_a_looped_playback_is_logged_once(client_node, launch):
     """Issue 15.15: with loop_playback (display.launch.py) every loop logged 'publishing'."""
-    node = launch('dynamics_node', '-r', '__node:=loop_dynamics', '-r',
-                  'joint_trajectory:=/loop/trajectory', '-r', 'joint_torques:=/loop/torques',
-                  '-p', 'loop_playback:=true', '-p', 'playback_rate:=20.0', alias='loop')
-    stream = ros_client.TorqueCollector(client_node, '/loop/torques')
+    # Every output of its own: a loop that keeps publishing must not reach the other tests.
+    outputs = [argument for topic in ('joint_trajectory', 'joint_torques', 'joint_torque_profile',
+                                      'joint_states', 'live/joint_torques', 'live/gravity_torques')
+               for argument in ('-r', f'{topic}:=/loop/{topic}')]
+    node = launch('dynamics_node', '-r', '__node:=loop_dynamics', *outputs, '-p',
+                  'loop_playback:=true', '-p', 'playback_rate:=20.0', alias='loop')
+    stream = ros_client.TorqueCollector(client_node, '/loop/joint_torques')
     try:
         ros_client.wait_until(client_node, lambda: stream.subscription.get_publisher_count(),
                               TIMEOUT, 'the looping node')
-        publish(client_node, trajectory(client_node), topic='/loop/trajectory')
+        publish(client_node, trajectory(client_node), topic='/loop/joint_trajectory')
         stream.wait_for(9, TIMEOUT)  # three points, three times
     finally:
         client_node.destroy_subscription(stream.subscription)
+        processes.stop(node)
     text = node.log_path.read_text()
     assert text.count('publishing the torques of a 3-point trajectory') == 1, text
