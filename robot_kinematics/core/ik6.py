@@ -303,20 +303,24 @@ def _family(arm: SixLinkArm, n, a, p, flip: float, tolerance: float, xp):
     retry = out_of_reach & ((radius < NEAR_SINGULAR) | near_wrist)
     if xp.any(retry):
         inputs = xp.take((*n, *a, *wrist, direct, radius, on_axis), retry)
-        n_, a_, wrist_, direct_, radius_, on_axis_ = (inputs[0:3], inputs[3:6], inputs[6:9],
-                                                      *inputs[9:])
-        window = xp.where(on_axis_, np.pi, xp.asin(xp.minimum(
-            0.25 * tolerance / xp.maximum(radius_, tolerance), 1.0)))
-        turned = _shoulder_yaw(arm, a_, wrist_[2], direct_, window, flip, tolerance, xp)
-        up_, down_, (out_, wrist_singular_, elbow_singular_, near_wrist_) = _in_arm_plane(
-            arm, n_, a_, wrist_, turned, flip, tolerance, 0.25 * tolerance, xp)
+        retried_n, retried_a, retried_wrist = inputs[0:3], inputs[3:6], inputs[6:9]
+        retried_direct, retried_radius, retried_on_axis = inputs[9:]
+        window = xp.where(retried_on_axis, np.pi, xp.asin(xp.minimum(
+            0.25 * tolerance / xp.maximum(retried_radius, tolerance), 1.0)))
+        turned = _shoulder_yaw(arm, retried_a, retried_wrist[2], retried_direct, window, flip,
+                               tolerance, xp)
+        retried_up, retried_down, flags = _in_arm_plane(
+            arm, retried_n, retried_a, retried_wrist, turned, flip, tolerance,
+            0.25 * tolerance, xp)
+        retried_out, retried_wrist_singular, retried_elbow_singular, retried_near_wrist = flags
         # A turn that reached flags the singular set it was near.
-        reached = xp.logical_not(out_)
-        up, down = xp.put(up, up_, retry), xp.put(down, down_, retry)
+        reached = xp.logical_not(retried_out)
+        up, down = xp.put(up, retried_up, retry), xp.put(down, retried_down, retry)
         out_of_reach, wrist_singular, elbow_singular, on_axis = xp.put(
             (out_of_reach, wrist_singular, elbow_singular, on_axis),
-            (out_, wrist_singular_ | (reached & near_wrist_), elbow_singular_,
-             on_axis_ | (reached & (radius_ < NEAR_SINGULAR))), retry)
+            (retried_out, retried_wrist_singular | (reached & retried_near_wrist),
+             retried_elbow_singular,
+             retried_on_axis | (reached & (retried_radius < NEAR_SINGULAR))), retry)
     # Codes are ordered by precedence, so the status is the largest that applies.
     status = IKStatus.OK
     for code, applies in ((IKStatus.OUT_OF_REACH, out_of_reach),

@@ -24,7 +24,7 @@ from robot_kinematics.core.dynamics import state_torque_terms, TERM_NAMES
 from robot_kinematics.core.state_estimator import StateEstimator
 from robot_kinematics.core.validation import shorten
 from robot_kinematics.ros import conversions
-from robot_kinematics.ros.qos import QUIET, QUIET_SUBSCRIPTION
+from robot_kinematics.ros.qos import QUIET, QUIET_SUBSCRIPTION, STREAM
 from robot_kinematics_msgs.msg import JointTorques
 from sensor_msgs.msg import JointState
 
@@ -34,9 +34,6 @@ STATES = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
 """Best effort and volatile: matches reliable and best-effort state publishers alike. Depth
 100, so that a pause of the node (0.1 s at 1 kHz) delays states instead of dropping them."""
 
-LIVE = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
-                  reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
-"""Reliable and volatile, depth 100: reaches reliable and best-effort subscribers."""
 
 WARNING_PERIOD = 5.0
 """Shortest time between two warnings about the state stream, s."""
@@ -57,10 +54,10 @@ class LiveBreakdown:
         self._said_estimated = False
         self._warned = {}
         self.configure(model)
-        self._torque_publisher = node.create_publisher(JointTorques, 'live/joint_torques', LIVE,
+        self._torque_publisher = node.create_publisher(JointTorques, 'live/joint_torques', STREAM,
                                                        event_callbacks=QUIET)
         self._gravity_publisher = node.create_publisher(JointState, 'live/gravity_torques',
-                                                        LIVE, event_callbacks=QUIET)
+                                                        STREAM, event_callbacks=QUIET)
         node.create_subscription(JointState, 'joint_states', self._on_state, STATES,
                                  event_callbacks=QUIET_SUBSCRIPTION)
 

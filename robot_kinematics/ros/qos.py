@@ -30,18 +30,14 @@ SERVICE = QoSProfile(depth=100, history=HistoryPolicy.KEEP_ALL,
                      reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.VOLATILE)
 """``solve_ik``, server and this project's clients: reliable and keep-all, so that requests and
-responses of many concurrent clients wait instead of being dropped. With 8 clients calling
-one at a time on this 2-core machine, the services default (keep-last 10) lost 19 of 6,179
-responses and keep-last 100 lost 2-7 in 7,000-13,000; keep-all lost none of 14,136
-(``bench/stress_nodes.py``)."""
+responses of many concurrent clients wait instead of being dropped: a keep-last history drops
+responses under several clients (``make stress`` counts them; docs/benchmarks.md)."""
 
 QUIET = PublisherEventCallbacks(use_default_callbacks=False)
 """Event callbacks for the dynamics node's publishers: none. rclpy otherwise gives every
 publisher two default handlers (incompatible QoS and type warnings, which the subscriber's
-side logs as well), each one more entity for the executor: under rclpy's wait-set executor
-the 13 publishers' handlers were two thirds of the node's time per joint state at 1 kHz."""
+side logs as well), each one more entity for the executor to wait on at every message."""
 
 QUIET_SUBSCRIPTION = SubscriptionEventCallbacks(use_default_callbacks=False)
 """The same for the dynamics node's subscriptions: a publisher whose QoS does not match still
-logs the warning on its own side (590 instead of 690 us of CPU a joint state at 1 kHz under
-the wait-set executor)."""
+logs the warning on its own side."""
