@@ -40,13 +40,14 @@ from robot_kinematics.core.angles import wrap_to_pi
 from robot_kinematics.core.chain import chain_forward_kinematics, chain_jacobian
 from robot_kinematics.core.chain import rotations_about, SerialChain
 from robot_kinematics.core.dh import forward_kinematics
-from robot_kinematics.core.ik6 import _fit_limits, CONFIGURATIONS, IKSolutions, IKStatus
-from robot_kinematics.core.ik6 import POSITION_BOUND
+from robot_kinematics.core.ik6 import _fit_limits, _not_a_transform, _raise_for_first
+from robot_kinematics.core.ik6 import _too_far, CONFIGURATIONS, HALF_OVER_ROOT_TWO
+from robot_kinematics.core.ik6 import IKSolutions, IKStatus, POSITION_BOUND
 from robot_kinematics.core.ik6 import RIGIDITY_TOLERANCE, solve_ik
 from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.subproblems import cross, rotation_between, rotations_to_distance
 from robot_kinematics.core.subproblems import rotations_to_height
-from robot_kinematics.core.validation import batch, finite_array, first_bad, SampleError
+from robot_kinematics.core.validation import batch, finite_array
 
 GEOMETRY_TOLERANCE = 1e-9
 """Largest ``|omega_i x omega_j|`` of parallel axes, and distance (m) of intersecting ones."""
@@ -165,11 +166,9 @@ def solve_chain_ik(chain: SerialChain, T_base_tip: npt.ArrayLike, wrap: bool = T
         errors = _residuals(chain, chosen, poses[singular])
         better = np.maximum(*errors) < np.maximum(position_error[singular],
                                                   orientation_error[singular])
-        for array, other in ((q, chosen), (flags, chosen_flags), (position_error, errors[0]),
-                             (orientation_error, errors[1])):
-            part = array[singular]
-            part[better] = other[better]
-            array[singular] = part
+        _keep_better(singular, better, ((q, chosen), (flags, chosen_flags),
+                                        (position_error, errors[0]),
+                                        (orientation_error, errors[1])))
     worst = np.maximum(position_error, orientation_error)
     near = (worst < POLISH_FROM) & (worst > POLISH_BELOW)
     if near.any():
@@ -177,11 +176,8 @@ def solve_chain_ik(chain: SerialChain, T_base_tip: npt.ArrayLike, wrap: bool = T
         polished = _polish(chain, q[near], goals)
         errors = _residuals(chain, polished[:, None], goals)
         better = np.maximum(*errors)[:, 0] < worst[near]
-        for array, other in ((q, polished), (position_error, errors[0][:, 0]),
-                             (orientation_error, errors[1][:, 0])):
-            part = array[near]
-            part[better] = other[better]
-            array[near] = part
+        _keep_better(near, better, ((q, polished), (position_error, errors[0][:, 0]),
+                                    (orientation_error, errors[1][:, 0])))
     if wrap:
         q = wrap_to_pi(q)
     missed = (position_error > tolerance) | (orientation_error > tolerance)
@@ -267,12 +263,20 @@ def method(chain: SerialChain) -> str:
     return classify(chain).method
 
 
+def _keep_better(where, better, pairs) -> None:
+    """Replace in place each array's entries at ``where`` by its rival's where ``better``."""
+    for array, rival in pairs:
+        part = array[where]
+        part[better] = rival[better]
+        array[where] = part
+
+
 def _residuals(chain, q, poses):
     """Position (m) and rotation angle (rad) by which the solutions ``q`` miss their poses."""
     fk = chain_forward_kinematics(chain, q)
     position_error = np.linalg.norm(fk[..., :3, 3] - poses[:, None, :3, 3], axis=-1)
     chord = np.linalg.norm(fk[..., :3, :3] - poses[:, None, :3, :3], axis=(-2, -1))
-    return position_error, 2.0 * np.arcsin(np.minimum(chord / (2.0 * np.sqrt(2.0)), 1.0))
+    return position_error, 2.0 * np.arcsin(np.minimum(chord * HALF_OVER_ROOT_TWO, 1.0))
 
 
 def _pairs(pairs) -> str:
@@ -284,13 +288,8 @@ def _check_poses(poses: np.ndarray) -> None:
     deviation = np.abs(rotation @ np.swapaxes(rotation, -1, -2) - np.eye(3)).max(axis=(-2, -1))
     bad = ((deviation > RIGIDITY_TOLERANCE) | (np.linalg.det(rotation) < 0.0)
            | (np.abs(poses[:, 3] - [0.0, 0.0, 0.0, 1.0]).max(axis=-1) > 0.0))
-    index = first_bad(bad)
-    if index is not None:
-        raise SampleError(index, f'pose {index} is not a rigid transform: its rotation must be '
-                          f'orthonormal and right-handed and its last row [0 0 0 1]')
-    index = first_bad(np.abs(poses[:, :3, 3]).max(axis=-1) > POSITION_BOUND)
-    if index is not None:
-        raise SampleError(index, f'pose {index} has a coordinate beyond {POSITION_BOUND:g} m')
+    _raise_for_first(bad, _not_a_transform)
+    _raise_for_first(np.abs(poses[:, :3, 3]).max(axis=-1) > POSITION_BOUND, _too_far)
 
 
 def _rotate(omega, point, angle, x):

@@ -19,6 +19,7 @@ import numpy as np
 
 from robot_kinematics.core.chain import SerialChain
 from robot_kinematics.core.chain_dynamics import ChainInertia
+from robot_kinematics.core.models import MAX_INERTIA, MAX_MASS
 from robot_kinematics.core.urdf import MAX_DESCRIPTION_LENGTH, parse_description, read_dynamics
 from robot_kinematics.core.urdf import vector
 from robot_kinematics.core.validation import preview
@@ -156,10 +157,10 @@ def _link_inertia(link, placement: np.ndarray):
     except ValueError:
         raise ValueError(f'link {preview(link.get("name"))}: an inertial must hold '
                          f'numbers') from None
-    if not (math.isfinite(mass) and 0.0 <= mass <= 1e5) or not all(
-            math.isfinite(v) and abs(v) <= 1e5 for v in values.values()):
-        raise ValueError(f'link {preview(link.get("name"))}: mass from 0 to 1e5 kg and inertia '
-                         f'entries up to 1e5 kg m^2, got {mass:g}')
+    if not (0.0 <= mass <= MAX_MASS) or not all(
+            abs(v) <= MAX_INERTIA for v in values.values()):
+        raise ValueError(f'link {preview(link.get("name"))}: mass from 0 to {MAX_MASS:g} kg and '
+                         f'inertia entries up to {MAX_INERTIA:g} kg m^2, got {mass:g}')
     frame = placement @ origin_matrix(inertial)
     tensor = np.array([[values['ixx'], values['ixy'], values['ixz']],
                        [values['ixy'], values['iyy'], values['iyz']],
