@@ -66,6 +66,24 @@ def test_an_unreadable_params_file_gives_one_line_and_status_1(ros_domain):
     assert len(errors) == 1 and 'Traceback' not in process.stderr
 
 
+def said(output: str) -> list[str]:
+    """
+    List the lines a node printed, less what this test's probes caused.
+
+    On a busy machine the probe's ListParameters response can go out before the service's
+    writer has matched the probe's reader; rclpy then warns (``failed to send response``,
+    and the source line under it) and the probe asks again (``client.call``).
+    """
+    lines, kept = output.splitlines(), []
+    for k, line in enumerate(lines):
+        if 'failed to send response' in line or 'nodes named' in line:
+            continue
+        if k and 'failed to send response' in lines[k - 1] and line.startswith(' '):
+            continue
+        kept.append(line)
+    return kept
+
+
 def spinning(client_node, name: str, process, timeout: float = 60.0) -> None:
     """Wait until the node answers its parameter service: it is spinning."""
     from rcl_interfaces.srv import ListParameters
@@ -157,9 +175,8 @@ def test_sigint_at_any_moment_of_a_launched_start_up_exits_0(client_node, ros_do
     outcomes = signal_moments(client_node, ros_domain, name, launched, signal.SIGINT, 0.1)
     for delay, status, output in outcomes:
         # Processes started together warn about their namesakes, and say nothing else.
-        said = [line for line in output.splitlines() if 'nodes named' not in line]
-        assert said == [] and (status == 0 or status == -signal.SIGINT and output == ''), (
-            delay, status, output)
+        assert said(output) == [] and (status == 0 or status == -signal.SIGINT
+                                       and output == ''), (delay, status, output)
     assert outcomes[-1][1] == 0
 
 
@@ -180,7 +197,8 @@ def test_a_second_sigint_while_stopping_still_exits_0(client_node, ros_domain, g
         stdout, stderr = process.communicate(timeout=60)
     finally:
         processes.stop(process)
-    assert process.returncode == 0 and stdout + stderr == '', (process.returncode, stderr)
+    assert process.returncode == 0 and said(stdout + stderr) == [], (process.returncode,
+                                                                     stderr)
 
 
 def test_a_second_node_of_the_same_name_is_warned_about(client_node, ros_domain, tmp_path):
