@@ -17,6 +17,13 @@ from robot_kinematics.core.urdf import dh_urdf
 DEG = math.pi / 180.0
 HALF_PI = math.pi / 2
 
+# The JACO2's wrist: the offsets between its 55-degree axes, from its specification's table.
+_JACO_WRIST = 11 * math.pi / 72
+_JACO_RATIO = math.sin(_JACO_WRIST) / math.sin(2 * _JACO_WRIST)
+_JACO_D4B = 0.2073 + _JACO_RATIO * 0.0741
+_JACO_D5B = 2 * _JACO_RATIO * 0.0741
+_JACO_D6B = _JACO_RATIO * 0.0741 + 0.16
+
 
 @dataclass(frozen=True)
 class DHRobot:
@@ -61,5 +68,16 @@ ROBOTS = {robot.name: robot for robot in (
             source='ABB IRB 120 product specification (3HAC035960): 290 mm to axis 2, 270 mm '
                    'upper arm, 70 mm and 302 mm to the wrist, 72 mm to the flange; axis '
                    'working ranges'),
+    DHRobot('jaco2', d=(0.2755, 0.0, -0.0098, -_JACO_D4B, -_JACO_D5B, -_JACO_D6B),
+            a=(0.0, 0.41, 0.0, 0.0, 0.0, 0.0),
+            alpha=(HALF_PI, math.pi, HALF_PI, 2 * _JACO_WRIST, 2 * _JACO_WRIST, math.pi),
+            offsets=(0.0, -HALF_PI, HALF_PI, 0.0, math.pi, -HALF_PI),
+            lower=(-math.inf, 47 * DEG, 19 * DEG, -math.inf, -math.inf, -math.inf),
+            upper=(math.inf, 313 * DEG, 341 * DEG, math.inf, math.inf, math.inf),
+            source='Kinova, JACO2 6 DOF curved wrist advanced specification guide: classic DH '
+                   'with D1 275.5, D2 410, D3 207.3, D4 = D5 74.1, D6 160, e2 9.8 mm and the '
+                   'wrist angle aa = 11 pi / 72; joint 1 turns the DH way (the opposite of '
+                   "Kinova's), joints 2 and 3 within their published 47-313 and 19-341 deg; "
+                   'no two pairs of its wrist axes meet in one point, so no closed form'),
 )}
 """The published arms, by name."""

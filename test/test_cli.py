@@ -197,12 +197,17 @@ def test_fk_of_a_urdf_arm_is_its_published_home_pose():
                                                       0.1625 - 0.0997], atol=1e-15)
 
 
-def test_ik_of_a_urdf_arm_names_its_joints_and_method_and_returns_the_configuration():
-    q = np.radians([10, 20, -30, 40, 50, 60])
-    result = run_json('ik', '--urdf', str(ROOT / 'urdf' / 'robots' / 'puma560.urdf'), '--joints',
-                      *map(str, q), '--seed', *map(str, q))
+@pytest.mark.parametrize('robot, method, degrees', [
+    ('puma560', 'closed form: subproblems', [10, 20, -30, 40, 50, 60]),
+    ('jaco2', 'search: theta4', [10, 100, 150, 20, 30, 40]),
+])
+def test_ik_of_a_urdf_arm_names_its_joints_and_method_and_returns_the_configuration(
+        robot, method, degrees):
+    q = np.radians(degrees)
+    result = run_json('ik', '--urdf', str(ROOT / 'urdf' / 'robots' / f'{robot}.urdf'),
+                      '--joints', *map(str, q), '--seed', *map(str, q))
     assert result['joint_names'] == [f'joint_{i}' for i in range(1, 7)]
-    assert result['method'].startswith('closed form: subproblems')
+    assert result['method'].startswith(method)
     nearest = result['solutions'][result['nearest']]
     np.testing.assert_allclose(nearest['q_rad'], q, atol=1e-9)
     assert nearest['valid'] and nearest['position_error_m'] < 1e-12

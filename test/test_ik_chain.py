@@ -27,7 +27,8 @@ from test_urdf import configuration
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 CLASSES = {'ur5e': 'three_parallel_two_intersecting',
            'puma560': 'spherical_wrist_two_parallel',
-           'irb120': 'spherical_wrist_two_parallel'}
+           'irb120': 'spherical_wrist_two_parallel',
+           'jaco2': 'two_intersecting_pairs'}
 
 
 def chain_of(name):

@@ -1,12 +1,11 @@
 # Copyright 2026 The robot_kinematics authors
 # SPDX-License-Identifier: Apache-2.0
 r"""
-Closed-form IK of a 6R chain read from a URDF, chosen by the geometry of its axes.
+All IK solutions of a 6R chain read from a URDF, by a method chosen from the geometry of its axes.
 
 Units: m, rad. In the chain's product of exponentials (``core/chain.py``) the
-axes at ``q = 0`` are lines ``(omega_i, p_i)``. Two axes are *parallel* when
-``|omega_i x omega_j| < GEOMETRY_TOLERANCE`` and *intersect* when, not
-parallel, the distance between the lines is below it (m). The classes solved,
+axes at ``q = 0`` are lines ``(omega_i, p_i)``; parallel and intersecting are
+decided by ``GEOMETRY_TOLERANCE`` (``core/ik_parts.py``). The closed forms,
 each by Paden-Kahan subproblems (``core/subproblems.py``), eight solutions:
 
 ``spherical_wrist_two_parallel`` (Puma 560, KUKA KR 6, ABB IRB 120, Fanuc):
@@ -22,6 +21,10 @@ each by Paden-Kahan subproblems (``core/subproblems.py``), eight solutions:
     theta2 + theta3 + theta4 by subproblem 1, then the planar elbow
     (subproblems 3 and 1) and theta4.
 
+``two_intersecting_pairs`` (the Kinova JACO2's curved wrist): axes 1 and 2
+    meet, axes 5 and 6 meet, and no closed form above fits: a one-dimensional
+    search over theta4 (``core/ik_search.py``), up to 16 solutions.
+
 A chain that is the paper's arm (:func:`as_paper_arm`) is solved by the
 paper's procedure (``core/ik6.py``): the same solutions in the same order.
 Every solution is checked by forward kinematics: it is valid only if it
@@ -36,21 +39,21 @@ from functools import lru_cache
 import numpy as np
 import numpy.typing as npt
 
+from robot_kinematics.core import ik_search
 from robot_kinematics.core.angles import wrap_to_pi
-from robot_kinematics.core.chain import chain_forward_kinematics, chain_jacobian
-from robot_kinematics.core.chain import rotations_about, SerialChain
+from robot_kinematics.core.chain import chain_forward_kinematics, rotations_about, SerialChain
 from robot_kinematics.core.dh import forward_kinematics
 from robot_kinematics.core.ik6 import _fit_limits, _not_a_transform, _raise_for_first
 from robot_kinematics.core.ik6 import _too_far, CONFIGURATIONS, HALF_OVER_ROOT_TWO
 from robot_kinematics.core.ik6 import IKSolutions, IKStatus, POSITION_BOUND
 from robot_kinematics.core.ik6 import RIGIDITY_TOLERANCE, solve_ik
+from robot_kinematics.core.ik_parts import GEOMETRY_TOLERANCE, meeting_point, normal_to, parallel
+from robot_kinematics.core.ik_parts import polish, rotate, targets, turn
+from robot_kinematics.core.ik_search import solve_by_search
 from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.subproblems import cross, rotation_between, rotations_to_distance
 from robot_kinematics.core.subproblems import rotations_to_height
 from robot_kinematics.core.validation import batch, finite_array
-
-GEOMETRY_TOLERANCE = 1e-9
-"""Largest ``|omega_i x omega_j|`` of parallel axes, and distance (m) of intersecting ones."""
 
 BRANCHES = ('a', 'b')
 
@@ -67,60 +70,45 @@ class Geometry:
 
     @property
     def solvable(self) -> bool:
-        """Whether a closed form of this module solves the chain."""
+        """Whether a closed form or the search solves the chain."""
         return bool(self.configurations)
-
-
-def _lines(chain: SerialChain):
-    omega, points, home = chain.screw_axes
-    return omega, points, home
-
-
-def _parallel(omega, i, j) -> bool:
-    return float(np.linalg.norm(cross(omega[i], omega[j]))) < GEOMETRY_TOLERANCE
-
-
-def _meeting_point(omega, points, i, j):
-    """Find the point where lines i and j meet, or None."""
-    if _parallel(omega, i, j):
-        return None
-    normal = cross(omega[i], omega[j])
-    gap = points[j] - points[i]
-    if abs(float(gap @ normal)) / np.linalg.norm(normal) > GEOMETRY_TOLERANCE:
-        return None
-    # Closest point on line i to line j.
-    t = cross(gap, omega[j]) @ normal / (normal @ normal)
-    return points[i] + t * omega[i]
 
 
 @lru_cache(maxsize=64)
 def classify(chain: SerialChain) -> Geometry:
-    """Find the axes' parallels and intersections and the closed form that fits, if any."""
-    omega, points, _ = _lines(chain)
+    """Find the axes' parallels and intersections and the closed form or search that fits."""
+    omega, points, _ = chain.screw_axes
     n = chain.n_joints
-    parallel = tuple((i, j) for i in range(n) for j in range(i + 1, n) if _parallel(omega, i, j))
-    intersecting = tuple((i, j) for i in range(n) for j in range(i + 1, n)
-                         if _meeting_point(omega, points, i, j) is not None)
+    pairs = [(i, j) for i in range(n) for j in range(i + 1, n)]
+    parallels = tuple((i, j) for i, j in pairs if parallel(omega, i, j))
+    intersections = tuple((i, j) for i, j in pairs
+                          if meeting_point(omega, points, i, j) is not None)
     labels = tuple(f'shoulder_{a}_elbow_{b}_wrist_{c}'
                    for a in BRANCHES for b in BRANCHES for c in BRANCHES)
-    if n == 6 and _wrist_centre(omega, points) is not None and (1, 2) in parallel \
-            and (0, 1) not in parallel:
+    if n == 6 and _wrist_centre(omega, points) is not None and (1, 2) in parallels \
+            and (0, 1) not in parallels:
         return Geometry('spherical_wrist_two_parallel',
-                        'closed form: subproblems 4, 3, 1, 4, 1, 1', parallel, intersecting,
+                        'closed form: subproblems 4, 3, 1, 4, 1, 1', parallels, intersections,
                         labels)
-    if n == 6 and {(1, 2), (2, 3)} <= set(parallel) and (4, 5) in intersecting \
-            and (0, 1) not in parallel and (1, 4) not in parallel:
+    if n == 6 and {(1, 2), (2, 3)} <= set(parallels) and (4, 5) in intersections \
+            and (0, 1) not in parallels and (1, 4) not in parallels:
         return Geometry('three_parallel_two_intersecting',
-                        'closed form: subproblems 4, 4, 1, 1, 3, 1, 1', parallel, intersecting,
-                        labels)
+                        'closed form: subproblems 4, 4, 1, 1, 3, 1, 1', parallels,
+                        intersections, labels)
+    if ik_search.applies(chain):
+        return Geometry('two_intersecting_pairs',
+                        f'search: theta4 at {ik_search.SAMPLES} angles, subproblems 3, 4, 1 '
+                        'for theta3, theta2, theta1, roots of the wrist alignment, '
+                        'subproblem 1 for theta5 and theta6', parallels, intersections,
+                        tuple(f'solution_{i + 1}' for i in range(ik_search.MOST)))
     name = 'general_6r' if n == 6 else f'{n}_joints'
-    return Geometry(name, 'none: no closed form of this geometry is implemented', parallel,
-                    intersecting)
+    return Geometry(name, 'none: neither a closed form nor the search of this package fits',
+                    parallels, intersections)
 
 
 def _wrist_centre(omega, points):
     """Find the point where axes 4, 5 and 6 meet, or None."""
-    first, second = _meeting_point(omega, points, 3, 4), _meeting_point(omega, points, 4, 5)
+    first, second = meeting_point(omega, points, 3, 4), meeting_point(omega, points, 4, 5)
     if first is None or second is None or np.linalg.norm(first - second) > GEOMETRY_TOLERANCE:
         return None
     return first
@@ -129,10 +117,12 @@ def _wrist_centre(omega, points):
 def solve_chain_ik(chain: SerialChain, T_base_tip: npt.ArrayLike, wrap: bool = True,
                    seed: npt.ArrayLike | None = None, tolerance: float = 1e-9) -> IKSolutions:
     """
-    Solve all eight closed-form solutions of a 6R chain for one pose or a batch.
+    Solve all solutions of a 6R chain for one pose or a batch.
 
-    Parameters and returns as :func:`robot_kinematics.core.ik6.solve_ik`; the
-    solutions are in the order of :attr:`Geometry.configurations`. A status
+    Parameters and returns as :func:`robot_kinematics.core.ik6.solve_ik`, with
+    eight solutions a pose for the closed forms and 16 for the search (its
+    unused slots flagged ``OUT_OF_REACH``), in the order of
+    :attr:`Geometry.configurations`. A status
     flags singular solutions (valid), joint limits and poses out of reach.
 
     Raises
@@ -147,7 +137,7 @@ def solve_chain_ik(chain: SerialChain, T_base_tip: npt.ArrayLike, wrap: bool = T
         return solve_ik(paper_arm, T_base_tip, wrap, seed, tolerance)
     geometry = classify(chain)
     if not geometry.solvable:
-        raise ValueError(f'no closed-form IK for this chain: {geometry.name} (parallel axes '
+        raise ValueError(f'no IK method for this chain: {geometry.name} (parallel axes '
                          f'{_pairs(geometry.parallel)}, intersecting '
                          f'{_pairs(geometry.intersecting)})')
     pose = finite_array(T_base_tip, 'T_base_tool', (4, 4))
@@ -170,10 +160,12 @@ def solve_chain_ik(chain: SerialChain, T_base_tip: npt.ArrayLike, wrap: bool = T
                                         (position_error, errors[0]),
                                         (orientation_error, errors[1])))
     worst = np.maximum(position_error, orientation_error)
-    near = (worst < POLISH_FROM) & (worst > POLISH_BELOW)
+    # The search polishes its own roots: near a double root Newton's steps from one of two
+    # close solutions can land on the other.
+    near = (worst < POLISH_FROM) & (worst > POLISH_BELOW) & (solver is not solve_by_search)
     if near.any():
         goals = np.broadcast_to(poses[:, None], q.shape[:2] + (4, 4))[near]
-        polished = _polish(chain, q[near], goals)
+        polished = polish(chain, q[near], goals, POLISH_STEPS)
         errors = _residuals(chain, polished[:, None], goals)
         better = np.maximum(*errors)[:, 0] < worst[near]
         _keep_better(near, better, ((q, polished), (position_error, errors[0][:, 0]),
@@ -182,7 +174,7 @@ def solve_chain_ik(chain: SerialChain, T_base_tip: npt.ArrayLike, wrap: bool = T
         q = wrap_to_pi(q)
     missed = (position_error > tolerance) | (orientation_error > tolerance)
     status = np.where(missed, IKStatus.OUT_OF_REACH, flags).astype(np.int8)
-    shape = lead + (8,)
+    shape = lead + q.shape[1:2]
     q = q.reshape(shape + (6,))
     status = status.reshape(shape)
     if chain.limited_joints:
@@ -202,8 +194,8 @@ def as_paper_arm(chain: SerialChain) -> SixLinkArm | None:
     """
     if chain.n_joints != 6:
         return None
-    omega, points, home = _lines(chain)
-    wrist = _meeting_point(omega, points, 4, 5)
+    omega, points, home = chain.screw_axes
+    wrist = meeting_point(omega, points, 4, 5)
     if wrist is None:
         return None
     lengths = (points[1][2], np.linalg.norm(points[2] - points[1]),
@@ -232,23 +224,6 @@ POLISH_BELOW = 1e-13
 """Solutions closer than this (m and rad) are left as they are: rounding, nothing to gain."""
 
 POLISH_STEPS = 3
-
-
-def _polish(chain, q, poses):
-    """Take Newton steps of the tool pose from ``q`` (K, 6) towards ``poses`` (K, 4, 4)."""
-    for _ in range(POLISH_STEPS):
-        fk, jacobian = chain_jacobian(chain, q)
-        turn = poses[:, :3, :3] @ np.swapaxes(fk[:, :3, :3], -1, -2)
-        error = np.concatenate([poses[:, :3, 3] - fk[:, :3, 3], 0.5 * np.stack(
-            [turn[:, 2, 1] - turn[:, 1, 2], turn[:, 0, 2] - turn[:, 2, 0],
-             turn[:, 1, 0] - turn[:, 0, 1]], -1)], -1)
-        # Levenberg-Marquardt with a damping of the error's size (Yamashita and Fukushima):
-        # quadratic convergence, and no long step along a direction a singular set has lost.
-        damping = (np.linalg.norm(error, axis=-1)[:, None, None] + 1e-10) * np.eye(6)
-        transposed = np.swapaxes(jacobian, -1, -2)
-        q = q + np.linalg.solve(transposed @ jacobian + damping,
-                                transposed @ error[..., None])[..., 0]
-    return q
 
 
 def configurations(chain: SerialChain) -> tuple[str, ...]:
@@ -292,15 +267,6 @@ def _check_poses(poses: np.ndarray) -> None:
     _raise_for_first(np.abs(poses[:, :3, 3]).max(axis=-1) > POSITION_BOUND, _too_far)
 
 
-def _rotate(omega, point, angle, x):
-    """``e^{xi angle} x``: ``x`` turned by ``angle`` about the line through ``point``."""
-    return point + (rotations_about(omega, angle) @ (x - point)[..., None])[..., 0]
-
-
-def _turn(omega, angle, v):
-    return (rotations_about(omega, angle) @ v[..., None])[..., 0]
-
-
 def _status(shoulder, elbow, wrist):
     """
     Give the singular flag of a construction, the largest that applies.
@@ -315,16 +281,9 @@ def _status(shoulder, elbow, wrist):
     return status
 
 
-def _targets(chain, poses, point):
-    """Where ``point`` (base frame at ``q = 0``) goes at the pose: ``T home^-1 point``."""
-    _, _, home = _lines(chain)
-    in_tip = home[:3, :3].T @ (point - home[:3, 3])
-    return poses[:, :3, :3] @ in_tip + poses[:, :3, 3]
-
-
 def _wrist_rotation(chain, poses, first_three):
     """``R4 R5 R6 = (R1 R2 R3)^T R_pose R_home^T`` for each row of ``first_three`` (.., 3)."""
-    omega, _, home = _lines(chain)
+    omega, _, home = chain.screw_axes
     rotation = np.eye(3)
     for j in range(3):
         rotation = rotation @ rotations_about(omega[j], first_three[..., j])
@@ -356,24 +315,24 @@ def _solve_spherical_wrist(chain, poses, free=False):
     Each subproblem's two roots double the batch, so one pose and many take the same few
     NumPy calls.
     """
-    omega, points, _ = _lines(chain)
+    omega, points, _ = chain.screw_axes
     centre = _wrist_centre(omega, points)
     k = omega[1]
     m = len(poses)
-    target = _targets(chain, poses, centre)  # (M, 3)
+    target = targets(chain, poses, centre)  # (M, 3)
     # theta1: k . R(omega1, -theta1) (target - p1) = k . (centre - p1).
     *minus_theta1, _, free1, _ = rotations_to_height(
         k, omega[0], target - points[0], np.full(m, k @ (centre - points[0])))
     theta1 = -_roots(minus_theta1)
     target, free1, poses = _twice(target, free1, poses)
-    reached = _rotate(omega[0], points[0], -theta1, target)  # the centre, joint 1 undone
+    reached = rotate(omega[0], points[0], -theta1, target)  # the centre, joint 1 undone
     *theta3s, missed3, _, double3 = rotations_to_distance(
         omega[2], centre - points[2], points[1] - points[2],
         np.linalg.norm(reached - points[1], axis=-1))
     theta3 = _roots(theta3s)
     theta1, reached, free1, poses, elbow_singular = _twice(
         theta1, reached, free1, poses, double3 | (missed3 > 0))
-    elbow = _rotate(omega[2], points[2], theta3, np.broadcast_to(centre, reached.shape))
+    elbow = rotate(omega[2], points[2], theta3, np.broadcast_to(centre, reached.shape))
     theta2, _ = rotation_between(k, elbow - points[1], reached - points[1])
     wrist = _wrist_rotation(chain, poses, np.stack([theta1, theta2, theta3], -1)[:, None])[:, 0]
     v = wrist @ omega[5]
@@ -381,7 +340,7 @@ def _solve_spherical_wrist(chain, poses, free=False):
     theta5 = _roots(theta5s)
     theta1, theta2, theta3, wrist, v, free1, elbow_singular = _twice(
         theta1, theta2, theta3, wrist, v, free1, elbow_singular)
-    turned = _turn(omega[4], theta5, np.broadcast_to(omega[5], v.shape))
+    turned = turn(omega[4], theta5, np.broadcast_to(omega[5], v.shape))
     theta4, wrist_free = rotation_between(omega[3], turned, v)
     theta6 = _last_joint(omega, wrist, theta4, theta5)
     q = np.stack([theta1, theta2, theta3, theta4, theta5, theta6], -1)
@@ -392,10 +351,7 @@ def _solve_spherical_wrist(chain, poses, free=False):
 
 def _last_joint(omega, wrist, theta4, theta5):
     """theta6 from ``R6 = (R4 R5)^T wrist``: a vector normal to axis 6, turned into place."""
-    normal = cross(omega[5], [1.0, 0.0, 0.0])
-    if np.linalg.norm(normal) < 0.5:
-        normal = cross(omega[5], [0.0, 1.0, 0.0])
-    normal = normal / np.linalg.norm(normal)
+    normal = normal_to(omega[5])
     r45 = rotations_about(omega[3], theta4) @ rotations_about(omega[4], theta5)
     goal = (np.swapaxes(r45, -1, -2) @ wrist @ normal[:, None])[..., 0]
     theta6, _ = rotation_between(np.broadcast_to(omega[5], goal.shape), normal, goal)
@@ -410,16 +366,16 @@ def _solve_three_parallel(chain, poses, free=False):
     freedom; ``free`` takes the pitch that puts joint 4 at mid-reach of the
     elbow, where the construction would take theta6 = 0.
     """
-    omega, points, home = _lines(chain)
-    centre = _meeting_point(omega, points, 4, 5)
+    omega, points, home = chain.screw_axes
+    centre = meeting_point(omega, points, 4, 5)
     k = omega[1]
     m = len(poses)
-    target = _targets(chain, poses, centre)
+    target = targets(chain, poses, centre)
     *minus_theta1, _, free1, _ = rotations_to_height(
         k, omega[0], target - points[0], np.full(m, k @ (centre - points[0])))
     theta1 = -_roots(minus_theta1)
     target, free1, poses = _twice(target, free1, poses)
-    reached = _rotate(omega[0], points[0], -theta1, target)  # the centre, joint 1 undone
+    reached = rotate(omega[0], points[0], -theta1, target)  # the centre, joint 1 undone
     # G = R1^T R_pose R_home^T = R(k, pitch) R5 R6.
     g = (np.swapaxes(rotations_about(omega[0], theta1), -1, -2) @ poses[:, :3, :3]
          @ home[:3, :3].T)
@@ -450,11 +406,11 @@ def _solve_three_parallel(chain, poses, free=False):
     theta1, theta5, theta6, joint4, pitch_rotation, free1, wrist_free, elbow_singular = _twice(
         theta1, theta5, theta6, joint4, pitch_rotation, free1, wrist_free,
         double3 | (missed3 > 0))
-    elbow = _rotate(omega[2], points[2], theta3, np.broadcast_to(points[3], joint4.shape))
+    elbow = rotate(omega[2], points[2], theta3, np.broadcast_to(points[3], joint4.shape))
     theta2, _ = rotation_between(k, elbow - points[1], joint4 - points[1])
     r23 = rotations_about(omega[1], theta2) @ rotations_about(omega[2], theta3)
     r4 = np.swapaxes(r23, -1, -2) @ pitch_rotation
-    normal = _normal_to(omega[3])
+    normal = normal_to(omega[3])
     theta4, _ = rotation_between(omega[3], normal, (r4 @ normal[:, None])[..., 0])
     q = np.stack([theta1, theta2, theta3, theta4, theta5, theta6], -1)
     order = (2, 0, 1)  # the roots went theta1, theta5, theta3: (elbow, wrist, shoulder, pose)
@@ -473,18 +429,12 @@ def _mid_reach_pitch(omega, points, centre, reached, g, r5):
                                     0.5 * (np.sum(a * a, -1) + np.sum(v * v, -1) - mid))
     pitch_rotation = rotations_about(k, pitch)
     r6 = np.swapaxes(r5, -1, -2) @ np.swapaxes(pitch_rotation, -1, -2) @ g
-    normal = _normal_to(omega[5])
+    normal = normal_to(omega[5])
     theta6, _ = rotation_between(np.broadcast_to(omega[5], (m, 3)),
                                  np.broadcast_to(normal, (m, 3)), (r6 @ normal[:, None])[..., 0])
     return pitch_rotation, theta6
 
 
-def _normal_to(axis):
-    normal = cross(axis, [1.0, 0.0, 0.0])
-    if np.linalg.norm(normal) < 0.5:
-        normal = cross(axis, [0.0, 1.0, 0.0])
-    return normal / np.linalg.norm(normal)
-
-
 _SOLVERS = {'spherical_wrist_two_parallel': _solve_spherical_wrist,
-            'three_parallel_two_intersecting': _solve_three_parallel}
+            'three_parallel_two_intersecting': _solve_three_parallel,
+            'two_intersecting_pairs': solve_by_search}

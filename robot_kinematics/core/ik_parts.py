@@ -1,0 +1,87 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+r"""
+What every IK of a chain shares: how its axes relate, points moved by joints, Newton steps.
+
+Units: m, rad. The chain is in its product of exponentials (``core/chain.py``):
+at ``q = 0`` joint ``i`` turns about the line ``(omega_i, p_i)``, and
+``e^{xi q} x = p + R(omega, q) (x - p)``. Two axes are *parallel* when
+``|omega_i x omega_j| < GEOMETRY_TOLERANCE`` and *intersect* when, not
+parallel, the distance between their lines is below it (m).
+"""
+
+import numpy as np
+
+from robot_kinematics.core.chain import chain_jacobian, SerialChain
+from robot_kinematics.core.subproblems import cross
+
+GEOMETRY_TOLERANCE = 1e-9
+"""Largest ``|omega_i x omega_j|`` of parallel axes, and distance (m) of intersecting ones."""
+
+
+def parallel(omega, i: int, j: int) -> bool:
+    """Say whether axes ``i`` and ``j`` are parallel."""
+    return float(np.linalg.norm(cross(omega[i], omega[j]))) < GEOMETRY_TOLERANCE
+
+
+def meeting_point(omega, points, i: int, j: int):
+    """Find the point (3,) where the lines of axes ``i`` and ``j`` meet at ``q = 0``, or None."""
+    if parallel(omega, i, j):
+        return None
+    normal = cross(omega[i], omega[j])
+    gap = points[j] - points[i]
+    if abs(float(gap @ normal)) / np.linalg.norm(normal) > GEOMETRY_TOLERANCE:
+        return None
+    # Closest point on line i to line j.
+    t = cross(gap, omega[j]) @ normal / (normal @ normal)
+    return points[i] + t * omega[i]
+
+
+def targets(chain: SerialChain, poses, point):
+    """Find where ``point`` (base frame, ``q = 0``) goes at poses (M, 4, 4): ``T home^-1 p``."""
+    _, _, home = chain.screw_axes
+    in_tip = home[:3, :3].T @ (point - home[:3, 3])
+    return poses[:, :3, :3] @ in_tip + poses[:, :3, 3]
+
+
+def rotate(omega, point, angle, x):
+    """``e^{xi angle} x``: ``x`` turned by ``angle`` about the line through ``point``."""
+    return point + turn(omega, angle, x - point)
+
+
+def turn(omega, angle, v):
+    r"""
+    ``R(omega, angle) v`` for vectors ``v`` (..., 3), Rodrigues' formula on the vector.
+
+    .. math:: R v = v \cos\theta + (\omega \times v) \sin\theta
+              + \omega (\omega \cdot v)(1 - \cos\theta)
+    """
+    omega, angle = np.asarray(omega), np.asarray(angle)[..., None]
+    cosine = np.cos(angle)
+    along = np.sum(omega * v, axis=-1, keepdims=True) * (1.0 - cosine)
+    return v * cosine + cross(omega, v) * np.sin(angle) + omega * along
+
+
+def normal_to(axis):
+    """Give a unit vector normal to ``axis``."""
+    normal = cross(axis, [1.0, 0.0, 0.0])
+    if np.linalg.norm(normal) < 0.5:
+        normal = cross(axis, [0.0, 1.0, 0.0])
+    return normal / np.linalg.norm(normal)
+
+
+def polish(chain: SerialChain, q, poses, steps: int):
+    """Take ``steps`` Newton steps of the tool pose from ``q`` (K, 6) to ``poses`` (K, 4, 4)."""
+    for _ in range(steps):
+        fk, jacobian = chain_jacobian(chain, q)
+        turn_left = poses[:, :3, :3] @ np.swapaxes(fk[:, :3, :3], -1, -2)
+        error = np.concatenate([poses[:, :3, 3] - fk[:, :3, 3], 0.5 * np.stack(
+            [turn_left[:, 2, 1] - turn_left[:, 1, 2], turn_left[:, 0, 2] - turn_left[:, 2, 0],
+             turn_left[:, 1, 0] - turn_left[:, 0, 1]], -1)], -1)
+        # Levenberg-Marquardt with a damping of the error's size (Yamashita and Fukushima):
+        # quadratic convergence, and no long step along a direction a singular set has lost.
+        damping = (np.linalg.norm(error, axis=-1)[:, None, None] + 1e-10) * np.eye(6)
+        transposed = np.swapaxes(jacobian, -1, -2)
+        q = q + np.linalg.solve(transposed @ jacobian + damping,
+                                transposed @ error[..., None])[..., 0]
+    return q
