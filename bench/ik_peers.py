@@ -20,12 +20,14 @@ import time
 from eaik.IK_HP import HPRobot
 import numpy as np
 
-from robot_kinematics.core import forward_kinematics, solve_ik
+from robot_kinematics.core import forward_kinematics, SixLinkArm, solve_ik
 from robot_kinematics.core.urdf_chain import chain_from_urdf
 from robot_kinematics.robots import ROBOTS
 
 SEED = 20261216
 BATCH = 10_000
+SEARCH_BATCH = 1_000
+TOOLBOX_POSES = 200
 ONE_POSE_REPEATS = 300
 TOLERANCE = 1e-9
 
@@ -54,9 +56,26 @@ def best_of(function, repeats: int) -> float:
     return statistics.median(times)
 
 
+def toolbox_of(name: str):
+    """Build the Robotics Toolbox's DH model of a robot: its published table, or the paper's."""
+    import roboticstoolbox
+    if name in ROBOTS:
+        robot = ROBOTS[name]
+        rows = zip(robot.d, robot.a, robot.alpha, robot.offsets)
+    else:
+        dh = SixLinkArm().chain
+        rows = zip(dh.d, dh.a, dh.alpha, np.zeros(6))
+    return roboticstoolbox.DHRobot([roboticstoolbox.RevoluteDH(d=d, a=a, alpha=alpha,
+                                                               offset=offset)
+                                    for d, a, alpha, offset in rows])
+
+
 def compare(name: str, chain, rng) -> None:
     peer, home_rotation = peer_of(chain)
     low, high = np.maximum(chain.lower, -np.pi), np.minimum(chain.upper, np.pi)
+    solved_by_eaik = peer.hasKnownDecomposition()
+    print(f'{name}: EAIK family {peer.getKinematicFamily()}'
+          + ('' if solved_by_eaik else ' (EAIK has no decomposition: ours alone)'))
     families = {'random': rng.uniform(low, high, (2000, 6))}
     straight = rng.uniform(low, high, (1000, 6))
     straight[:, 4] = rng.choice([0.0, np.pi], 1000)
@@ -64,10 +83,16 @@ def compare(name: str, chain, rng) -> None:
     near = straight.copy()
     near[:, 4] += rng.normal(0.0, 1e-7, 1000)
     families['within 1e-7 of it'] = near
-    print(f'{name}: EAIK family {peer.getKinematicFamily()}')
     for family, q in families.items():
         poses = forward_kinematics(chain, q)
         ours = solve_ik(chain, poses)
+        # Our solutions outside the joint limits are valid for EAIK, which knows none.
+        reach = (ours.position_error <= TOLERANCE) & (ours.orientation_error <= TOLERANCE)
+        counts = (f'  {family:>18}: solutions reproducing the pose, mean per pose: ours '
+                  f'{reach.sum(axis=1).mean():.2f}')
+        if not solved_by_eaik:
+            print(f'{counts}; poses with none: ours {(~reach.any(axis=1)).sum()} of {len(q)}')
+            continue
         peer_counts = []
         for pose in poses:
             given = pose.copy()
@@ -75,24 +100,50 @@ def compare(name: str, chain, rng) -> None:
             solution = peer.IK(given)
             peer_counts.append(reproducing(chain, np.array(solution.Q), pose))
         peer_counts = np.array(peer_counts)
-        # Our solutions outside the joint limits are valid for EAIK, which knows none.
-        reach = (ours.position_error <= TOLERANCE) & (ours.orientation_error <= TOLERANCE)
-        print(f'  {family:>18}: solutions reproducing the pose, mean per pose: ours '
-              f'{reach.sum(axis=1).mean():.2f}, EAIK {peer_counts.mean():.2f}; poses with '
-              f'none: ours {(~reach.any(axis=1)).sum()}, EAIK {(peer_counts == 0).sum()} '
-              f'of {len(q)}')
-    poses = forward_kinematics(chain, rng.uniform(low, high, (BATCH, 6)))
-    given = poses.copy()
-    given[:, :3, :3] = poses[:, :3, :3] @ home_rotation.T
+        print(f'{counts}, EAIK {peer_counts.mean():.2f}; poses with none: ours '
+              f'{(~reach.any(axis=1)).sum()}, EAIK {(peer_counts == 0).sum()} of {len(q)}')
+    batch_size = BATCH if solved_by_eaik else SEARCH_BATCH
+    poses = forward_kinematics(chain, rng.uniform(low, high, (batch_size, 6)))
     ours_one = best_of(lambda: solve_ik(chain, poses[0]), ONE_POSE_REPEATS)
-    peer_one = best_of(lambda: peer.IK(given[0]), ONE_POSE_REPEATS)
-    as_list = list(given)
-    ours_batch = best_of(lambda: solve_ik(chain, poses), 3) / BATCH
-    peer_batch = best_of(lambda: peer.IK_batched(as_list, 1), 3) / BATCH
-    print(f'  one pose: ours {ours_one * 1e6:.1f} us, EAIK {peer_one * 1e6:.1f} us: '
-          f'ours / EAIK {ours_one / peer_one:.1f}x')
-    print(f'  batch of {BATCH:,}, one thread: ours {ours_batch * 1e6:.2f} us a pose, EAIK '
-          f'{peer_batch * 1e6:.2f} us: EAIK / ours {peer_batch / ours_batch:.2f}x')
+    ours_batch = best_of(lambda: solve_ik(chain, poses), 3) / batch_size
+    if solved_by_eaik:
+        given = poses.copy()
+        given[:, :3, :3] = poses[:, :3, :3] @ home_rotation.T
+        peer_one = best_of(lambda: peer.IK(given[0]), ONE_POSE_REPEATS)
+        as_list = list(given)
+        peer_batch = best_of(lambda: peer.IK_batched(as_list, 1), 3) / batch_size
+        print(f'  one pose: ours {ours_one * 1e6:.1f} us, EAIK {peer_one * 1e6:.1f} us: '
+              f'ours / EAIK {ours_one / peer_one:.1f}x')
+        print(f'  batch of {batch_size:,}, one thread: ours {ours_batch * 1e6:.2f} us a pose, '
+              f'EAIK {peer_batch * 1e6:.2f} us: EAIK / ours {peer_batch / ours_batch:.2f}x')
+    else:
+        print(f'  one pose: ours {ours_one * 1e6:.1f} us; batch of {batch_size:,}: '
+              f'{ours_batch * 1e6:.1f} us a pose')
+    toolbox(name, chain, poses, ours_one, ours_batch)
+
+
+def toolbox(name: str, chain, poses, ours_one: float, ours_batch: float) -> None:
+    """Time the Toolbox's ikine_LM (one solution from one seed) against all of ours."""
+    try:
+        from spatialmath import SE3
+        model = toolbox_of(name)
+    except ImportError:
+        print('  the Robotics Toolbox is not installed (make bench-peers)')
+        return
+    q = np.random.default_rng(SEED).uniform(-np.pi, np.pi, (50, 6))
+    gap = max(np.abs(model.fkine(x).A - forward_kinematics(chain, x)).max() for x in q)
+    assert gap < 1e-12, f"the Toolbox's DH model of {name} is not the URDF's chain ({gap:.1e})"
+    seed = np.zeros(6)
+    found = [model.ikine_LM(SE3(pose, check=False), q0=seed, tol=1e-12)
+             for pose in poses[:TOOLBOX_POSES]]
+    success = sum(bool(result.success) for result in found)
+    one = best_of(lambda: model.ikine_LM(SE3(poses[0], check=False), q0=seed, tol=1e-12), 20)
+    each = best_of(lambda: [model.ikine_LM(SE3(pose, check=False), q0=seed, tol=1e-12)
+                            for pose in poses[:TOOLBOX_POSES]], 1) / TOOLBOX_POSES
+    print(f'  Toolbox ikine_LM (its FK equals ours to {gap:.0e}; one solution from q = 0, '
+          f'found for {success} of {TOOLBOX_POSES}): one pose {one * 1e6:.0f} us, '
+          f'ikine_LM / ours {one / ours_one:.1f}x; {TOOLBOX_POSES} poses in a loop '
+          f'{each * 1e6:.0f} us a pose, ikine_LM / our batch {each / ours_batch:.1f}x')
 
 
 def main() -> int:

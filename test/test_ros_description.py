@@ -101,10 +101,40 @@ def test_setting_the_geometry_once_moves_both_the_trajectory_and_the_torques(
         client_node.destroy_subscription(profiles.subscription)
 
 
+FLIPPED = three_link_urdf(replace(PAPER, lengths=(0.2, 0.4, 0.3))).replace(
+    '<axis xyz="0.0 -1.0 0.0" />', '<axis xyz="0.0 1.0 0.0" />', 1)
+"""A 3-joint chain that is not the paper's structure: its second axis flipped."""
+
+
+def test_another_structure_is_refused_by_the_line_node_and_taken_as_a_chain_by_dynamics(
+        client_node, nodes, trajectories):
+    """Issue 17.5: dynamics_node breaks down any chain; trajectory_node draws the paper's arm."""
+    refused = "joint three_link_joint_2 axis xyz is 0.0 1.0 0.0; the paper's 3-link arm"
+    publisher = client_node.create_publisher(String, 'robot_description', VOLATILE)
+    seen = len(trajectories)
+
+    def count(name, words):
+        return nodes[name].log_path.read_text().count(words)
+    before = (count('trajectory', refused), count('dynamics', 'a chain of 3 joints'),
+              count('dynamics', 'robot_description: lengths'))
+    try:
+        ros_client.wait_until(client_node, lambda: publisher.get_subscription_count() >= 2,
+                              TIMEOUT, 'the description followers')
+        publisher.publish(String(data=FLIPPED))
+        ros_client.wait_until(client_node, lambda: count('trajectory', refused) > before[0]
+                              and count('dynamics', 'a chain of 3 joints') > before[1],
+                              TIMEOUT, 'the line node to refuse it and dynamics to take it')
+    finally:
+        publisher.publish(String(data=three_link_urdf(PAPER)))  # the paper's arm again
+        ros_client.wait_until(client_node, lambda: count('dynamics', 'robot_description: '
+                                                         'lengths') > before[2],
+                              TIMEOUT, "dynamics to take the paper's arm again")
+        client_node.destroy_publisher(publisher)
+    assert len(trajectories) == seen and on_the_line(PAPER, trajectories[-1])
+    assert all(process.poll() is None for process in nodes.values())
+
+
 REFUSED_DESCRIPTIONS = [
-    (three_link_urdf(replace(PAPER, lengths=(0.2, 0.4, 0.3))).replace(
-        '<axis xyz="0.0 -1.0 0.0" />', '<axis xyz="0.0 1.0 0.0" />', 1),
-     "joint three_link_joint_2 axis xyz is 0.0 1.0 0.0; the paper's 3-link arm"),
     # Issue 15.1: lengths of 1e154 overflowed (l2 + l3)**2 and ended trajectory_node.
     (three_link_urdf().replace('<origin xyz="0.4 0.0 0.0"', '<origin xyz="1e154 0.0 0.0"'),
      'lengths must be three numbers from 0 to 100 m'),

@@ -32,7 +32,9 @@ import numpy as np
 import numpy.typing as npt
 
 from robot_kinematics.core.chain import rotations_about, SerialChain
+from robot_kinematics.core.dynamics import joint_torque_terms, state_torque_terms, TERM_NAMES
 from robot_kinematics.core.dynamics import TorqueTerms
+from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.subproblems import cross
 from robot_kinematics.core.validation import rows
 
@@ -76,6 +78,11 @@ class ChainInertia:
             raise ValueError(f'a chain of {n} joints needs {n} bodies and rotor inertias')
         if not all(math.isfinite(m) and m >= 0.0 for m in self.masses):
             raise ValueError(f'masses must be finite and >= 0 kg, got {self.masses}')
+
+    @property
+    def joint_names(self) -> tuple[str, ...]:
+        """Name the chain's joints, in chain order."""
+        return self.chain.joint_names
 
 
 def _rnea(model: ChainInertia, q, qd, qdd, gravity_on):
@@ -175,6 +182,33 @@ def _terms_block(model, q, qd, qdd):
     centripetal = torque[n + 1:2 * n + 1].sum(axis=0)
     coriolis = torque[2 * n + 1] - centripetal
     return effective, coupling, actuator, centripetal, coriolis, torque[0]
+
+
+def torque_terms(model: ChainInertia | ThreeLinkArm, q, qd, qdd) -> TorqueTerms:
+    """
+    Split the torques of samples (N, n) of any arm: the 3-link arm's closed form, else RNEA.
+
+    As :func:`chain_torque_terms`, and for a
+    :class:`~robot_kinematics.core.models.ThreeLinkArm` as
+    :func:`~robot_kinematics.core.dynamics.joint_torque_terms` (its closed form, faster).
+    """
+    if isinstance(model, ThreeLinkArm):
+        return joint_torque_terms(model, q, qd, qdd)
+    return chain_torque_terms(model, q, qd, qdd)
+
+
+def state_terms(model: ChainInertia | ThreeLinkArm, q, qd, qdd) -> tuple[tuple[float, ...], ...]:
+    """
+    Split the torque of one state (n floats each) of any arm: the six terms, then the total.
+
+    As :func:`~robot_kinematics.core.dynamics.state_torque_terms` (Python floats, for a live
+    robot), which serves the 3-link arm; a chain takes one sample of :func:`chain_torque_terms`.
+    """
+    if isinstance(model, ThreeLinkArm):
+        return state_torque_terms(model, q, qd, qdd)
+    terms = chain_torque_terms(model, [q], [qd], [qdd])
+    return tuple(tuple(getattr(terms, name)[0].tolist()) for name in TERM_NAMES) + (
+        tuple(terms.total[0].tolist()),)
 
 
 def chain_mass_matrix(model: ChainInertia, q: npt.ArrayLike) -> np.ndarray:

@@ -55,17 +55,20 @@ MOST = 16
 REFINE_STEPS = 60
 """Most Illinois steps (each keeps a sign change; the order of convergence is 1.44)."""
 
-ROOT_ERROR = 1e-15
-"""A root's ``|e|`` (the rounding of unit vectors' dot products) that ends the steps."""
+ROOT_ERROR = 1e-14
+"""A root's ``|e|`` that ends the steps; Newton's steps on the whole pose finish the root."""
+
+ROOT_WIDTH = 1e-14
+"""A bracket's width (rad) that ends the steps."""
 
 CANDIDATE_ERROR = 1e-2
 """An extremum of ``e`` that does not cross zero, or a branch's end, closer to zero than this
 is tried as a (double) root by Newton's steps."""
 
-FOLD_STEPS = 40
+FOLD_STEPS = 30
 """Bisection steps that find where a branch ends."""
 
-GOLDEN_STEPS = 30
+GOLDEN_STEPS = 20
 """Golden-section steps that find the extremum of ``e`` between two samples."""
 
 FOLD_SAMPLES = 32
@@ -302,7 +305,7 @@ def _refine(chain, low, high, branch, f_low, f_high, centre, goal6):
         f_low = np.where(same, f_low * 0.5, f_high)
         low = np.where(same, low, high)
         high, f_high = middle, f_middle
-        if not (np.abs(f_high) > ROOT_ERROR).any():
+        if not ((np.abs(f_high) > ROOT_ERROR) & (np.abs(high - low) > ROOT_WIDTH)).any():
             break
     return high
 

@@ -19,7 +19,7 @@ import numpy as np
 
 from robot_kinematics.core.chain import SerialChain
 from robot_kinematics.core.chain_dynamics import ChainInertia
-from robot_kinematics.core.models import MAX_INERTIA, MAX_MASS
+from robot_kinematics.core.models import MAX_INERTIA, MAX_LENGTH, MAX_MASS
 from robot_kinematics.core.urdf import MAX_DESCRIPTION_LENGTH, parse_description, read_dynamics
 from robot_kinematics.core.urdf import vector
 from robot_kinematics.core.validation import preview
@@ -33,6 +33,9 @@ _MOVABLE = ('revolute', 'continuous')
 def origin_matrix(joint) -> np.ndarray:
     """Build the 4x4 transform of a joint's ``<origin>``: ``T(xyz) Rz(yaw) Ry(pitch) Rx(roll)``."""
     x, y, z = vector(joint, 'origin', 'xyz')
+    if not max(abs(x), abs(y), abs(z)) <= MAX_LENGTH:
+        raise ValueError(f'joint {preview(joint.get("name"))}: its origin must lie within '
+                         f'{MAX_LENGTH:g} m of its parent link, got xyz {x:g} {y:g} {z:g}')
     roll, pitch, yaw = vector(joint, 'origin', 'rpy')
     cr, sr, cp, sp, cy, sy = (math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch),
                               math.cos(yaw), math.sin(yaw))

@@ -4,21 +4,24 @@
 Following ``robot_description``, the one source of an arm's model.
 
 ``ik_service_node`` reads the 6-joint chain it solves from it (:func:`follow` with
-its own reader). ``trajectory_node`` and ``dynamics_node`` both read the arm's lengths, point
-masses, rotor inertias, gravity and joint names from the ``robot_description``
+its own reader). ``trajectory_node`` reads the paper's 3-link arm (lengths, point
+masses, rotor inertias, gravity, joint names) from the ``robot_description``
 topic (``std_msgs/String``; from transient-local publishers, as
-``robot_state_publisher`` and ``description_node`` are, and volatile ones alike). Until a
-description arrives they use the paper's arm; a description that is not the
-paper's structure is refused with a warning naming what differs, and the node
-keeps the arm it has. A description larger than :data:`MAX_DESCRIPTION_BYTES`
-is refused before it is converted.
+``robot_state_publisher`` and ``description_node`` are, and volatile ones alike);
+``dynamics_node`` that arm too, else any chain with inertials
+(:func:`dynamics_model`). Until a description arrives they use the paper's arm;
+a description a node cannot take is refused with a warning naming what differs,
+and the node keeps the arm it has. A description larger than
+:data:`MAX_DESCRIPTION_BYTES` is refused before it is converted.
 """
 
 from collections import deque
 
 from rclpy.serialization import deserialize_message
+from robot_kinematics.core.chain_dynamics import ChainInertia
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.urdf import MAX_DESCRIPTION_LENGTH, three_link_from_urdf
+from robot_kinematics.core.urdf_chain import chain_inertia_from_urdf
 from robot_kinematics.core.validation import shorten
 from robot_kinematics.ros import runner
 from robot_kinematics.ros.qos import LATCHED, QUIET_SUBSCRIPTION, VOLATILE
@@ -32,13 +35,33 @@ MAX_DESCRIPTION_BYTES = 4 * MAX_DESCRIPTION_LENGTH + 16
 
 def three_link_arm(node, text: str) -> ThreeLinkArm:
     """Read the 3-link arm of a description, its joint names within ``max_name_length``."""
-    arm = three_link_from_urdf(text)
-    longest, limit = max(map(len, arm.joint_names)), node.get_parameter(
+    return _named_within_limit(node, three_link_from_urdf(text))
+
+
+def dynamics_model(node, text: str) -> ThreeLinkArm | ChainInertia:
+    """
+    Read the arm whose torques a description gives: the paper's 3-link arm, else any chain.
+
+    The paper's structure keeps its closed form; another is the chain from the
+    root link to the one leaf with its inertials (``chain_inertia_from_urdf``).
+    Refused with both reasons when neither reads.
+    """
+    try:
+        return three_link_arm(node, text)
+    except ValueError as paper_error:
+        try:
+            return _named_within_limit(node, chain_inertia_from_urdf(text))
+        except ValueError as chain_error:
+            raise ValueError(f'{paper_error}; as a chain: {chain_error}') from None
+
+
+def _named_within_limit(node, model):
+    longest, limit = max(map(len, model.joint_names)), node.get_parameter(
         'max_name_length').value
     if longest > limit:
         raise ValueError(f'it names a joint of {longest} characters, more than '
                          f'max_name_length ({limit})')
-    return arm
+    return model
 
 
 def describe_three_link_arm(arm: ThreeLinkArm) -> str:
@@ -46,6 +69,15 @@ def describe_three_link_arm(arm: ThreeLinkArm) -> str:
     return (f'lengths {arm.lengths} m, masses {arm.masses} kg, actuator inertias '
             f'{arm.actuator_inertias} kg m^2, gravity {arm.gravity} m/s^2, joints '
             f'{list(arm.joint_names)}')
+
+
+def describe_model(model: ThreeLinkArm | ChainInertia) -> str:
+    """Say what a model read by :func:`dynamics_model` holds, for the log."""
+    if isinstance(model, ThreeLinkArm):
+        return describe_three_link_arm(model)
+    return (f'a chain of {model.chain.n_joints} joints {list(model.joint_names)}, body masses '
+            f'{[round(m, 6) for m in model.masses]} kg, rotor inertias '
+            f'{list(model.rotor_inertias)} kg m^2, gravity {model.gravity} m/s^2')
 
 
 def follow(node, use, read=three_link_arm, first=ThreeLinkArm(),

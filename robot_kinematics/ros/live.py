@@ -20,7 +20,8 @@ import math
 import time
 
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from robot_kinematics.core.dynamics import state_torque_terms, TERM_NAMES
+from robot_kinematics.core.chain_dynamics import state_terms
+from robot_kinematics.core.dynamics import TERM_NAMES
 from robot_kinematics.core.state_estimator import StateEstimator
 from robot_kinematics.core.validation import shorten
 from robot_kinematics.ros import conversions
@@ -37,8 +38,6 @@ STATES = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
 
 WARNING_PERIOD = 5.0
 """Shortest time between two warnings about the state stream, s."""
-
-ZERO = (0.0, 0.0, 0.0)
 
 OWN_STAMPS = 4096
 """Stamps of the node's own published states remembered, to skip them when they come back."""
@@ -121,8 +120,9 @@ class LiveBreakdown:
                                          'from the positions')
         names = list(arm.joint_names)
         ready = estimate.qdd is not None
-        rows = state_torque_terms(arm, q, estimate.qd if ready else ZERO,
-                                  estimate.qdd if ready else ZERO)
+        rest = (0.0,) * len(names)
+        rows = state_terms(arm, q, estimate.qd if ready else rest,
+                           estimate.qdd if ready else rest)
         *rows, total = rows
         # The total is finite only where every term is: nothing non-finite is published.
         if not all(map(math.isfinite, total)):

@@ -14,9 +14,10 @@ with the torques in ``effort``, and a ``joint_states`` (``sensor_msgs/JointState
 positions, velocities, the total torque as effort) for ``robot_state_publisher``
 and RViz. Points are stamped at the trajectory's start plus their
 ``time_from_start`` and, in real time, published when the node's clock reaches
-that stamp. The arm's geometry, point masses and joint names come from
-``robot_description`` (:mod:`robot_kinematics.ros.description`); a new arm
-recomputes the last trajectory. It also turns each measured state on
+that stamp. The arm comes from ``robot_description``
+(:mod:`robot_kinematics.ros.description`): the paper's 3-link arm (its closed
+form) or any chain with inertials (recursive Newton-Euler); every message
+carries its joints. A new arm recomputes the last trajectory. It also turns each measured state on
 ``joint_states`` into a live breakdown (:mod:`robot_kinematics.ros.live`), on
 ``live/...`` topics apart from the planned ones. Units: rad, rad/s, rad/s^2, N m.
 """
@@ -28,7 +29,8 @@ import numpy as np
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.serialization import deserialize_message
-from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
+from robot_kinematics.core.chain_dynamics import ChainInertia, torque_terms
+from robot_kinematics.core.dynamics import TERM_NAMES
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.state_estimator import MAX_WINDOW, StateEstimator
 from robot_kinematics.core.validation import preview, shorten
@@ -80,7 +82,7 @@ LARGE_BYTES = 1_000_000
 """Serialized size from which a received trajectory's memory is handed back likewise."""
 
 
-def build_model(values: dict, arm: ThreeLinkArm) -> dict:
+def build_model(values: dict, arm: ThreeLinkArm | ChainInertia) -> dict:
     """Pair the described arm with the playback limits of a full parameter set; ValueError."""
     if 0.0 < values['playback_rate'] < SLOWEST_RATE:
         raise ValueError(f'playback_rate must be 0 (every point at once) or at least '
@@ -128,7 +130,8 @@ class DynamicsNode(Node):
                                      event_callbacks=events, raw=True)
             for qos, events in ((LATCHED, QUIET_SUBSCRIPTION), (VOLATILE, QUIET_SUBSCRIPTION))]
         self._live = LiveBreakdown(self, self._model)
-        description.follow(self, self._use_arm)
+        description.follow(self, self._use_arm, read=description.dynamics_model,
+                           describe=description.describe_model)
         runner.watch_namesakes(self)
 
     def _use(self, model: dict) -> None:
@@ -136,7 +139,7 @@ class DynamicsNode(Node):
         self._live.configure(model)
         self.get_logger().info(f'dynamics parameters updated: {model}')
 
-    def _use_arm(self, arm: ThreeLinkArm) -> None:
+    def _use_arm(self, arm: ThreeLinkArm | ChainInertia) -> None:
         """Take a new described arm and recompute the last trajectory's torques with it."""
         renamed = arm.joint_names != self._model['arm'].joint_names
         self._model = build_model(parameters.current_values(self, PARAMETERS), arm)
@@ -214,7 +217,7 @@ class DynamicsNode(Node):
         due = None if rate == 0.0 else max(start, now) + np.round(
             time / rate * conversions.NANOSECONDS).astype(np.int64)
         with np.errstate(all='ignore'):  # overflow is reported below, not as a warning
-            terms = joint_torque_terms(arm, move['q'], move['qd'], move['qdd'])
+            terms = torque_terms(arm, move['q'], move['qd'], move['qdd'])
         if not np.isfinite(terms.total).all():
             raise ValueError('its torques overflow (velocities or accelerations too large)')
         names = list(arm.joint_names)
