@@ -1,12 +1,13 @@
 # Copyright 2026 The robot_kinematics authors
 # SPDX-License-Identifier: Apache-2.0
 """
-dynamics_node on a 6-joint arm of its robot_description, over real Fast DDS (issue 17.5).
+dynamics_node and trajectory_node on a 6-joint arm of its robot_description, over Fast DDS.
 
 The UR5e's URDF with a seeded inertial on every link and a payload beyond the
 tool (``test_chain_dynamics.with_inertials``) goes to a node of its own; a
 trajectory's profile must be Pinocchio's split, term by term, and live
-``joint_states`` (names shuffled, an extra joint) must give Pinocchio's gravity.
+``joint_states`` (names shuffled, an extra joint) must give Pinocchio's gravity;
+trajectory_node's line for that arm must be straight, its orientation slerped.
 """
 
 from array import array
@@ -14,6 +15,9 @@ from array import array
 import numpy as np
 import pinocchio
 import pytest
+from robot_kinematics.core import forward_kinematics
+from robot_kinematics.core.rotations import quaternions_from_matrices
+from robot_kinematics.core.urdf_chain import chain_from_urdf
 from robot_kinematics.ros import client as ros_client
 from robot_kinematics.ros.conversions import duration_from_seconds, profile_terms
 from robot_kinematics.ros.conversions import time_from_nanoseconds
@@ -129,4 +133,52 @@ def test_live_states_of_a_six_joint_arm_give_pinocchios_gravity(client_node, arm
         np.testing.assert_allclose(message.position, q[k], rtol=0, atol=1e-12)
         expected = pinocchio.computeGeneralizedGravity(model, data, configuration(model, q[k]))
         np.testing.assert_allclose(message.effort, expected, rtol=0, atol=1e-9)
+    assert node.poll() is None
+
+
+START = np.array([0.3, -1.2, 1.4, -0.6, 1.1, 0.4])
+"""The UR5e's start configuration, rad; the line ends at the pose of START + TURN."""
+TURN = np.array([0.25, 0.15, -0.2, 0.1, 0.2, -0.3])
+
+
+def test_a_six_joint_arm_gets_the_cartesian_line_of_its_parameters(launch, client_node):
+    """Issue 17.5: trajectory_node draws a 6-joint arm's pose line, the orientation slerped."""
+    text = with_inertials('ur5e', 5)
+    chain = chain_from_urdf(text)
+    start_pose, end_pose = forward_kinematics(chain, np.array([START, START + TURN]))
+    end_quaternion = quaternions_from_matrices(end_pose[:3, :3])
+    node = launch('trajectory_node', '-r', '__node:=ur_line', '-r', '__ns:=/line',
+                  '-p', 'peak_speed:=0.2', alias='ur_line')
+    trajectories = []
+    subscription = client_node.create_subscription(JointTrajectory, '/line/joint_trajectory',
+                                                   trajectories.append, LATCHED)
+    publisher = client_node.create_publisher(String, '/line/robot_description', LATCHED)
+    try:
+        publisher.publish(String(data=text))
+        ros_client.wait_until(client_node, lambda: 'a chain of 6 joints' in
+                              node.log_path.read_text(), TIMEOUT, 'the line node to take it')
+        # The paper's line means nothing to this arm: the move of the UR5e comes with its
+        # parameters, set together (one rebuild).
+        results = ros_client.set_parameters_atomically(client_node, '/line/ur_line', {
+            'start_joints': START.tolist(), 'end': end_pose[:3, 3].tolist(),
+            'end_quaternion': end_quaternion.tolist()}, TIMEOUT)
+        assert results.successful, results.reason
+        ros_client.wait_until(client_node, lambda: any(
+            list(t.joint_names) == NAMES for t in trajectories), TIMEOUT, "the UR5e's line")
+    finally:
+        client_node.destroy_publisher(publisher)
+        client_node.destroy_subscription(subscription)
+    line = [t for t in trajectories if list(t.joint_names) == NAMES][-1]
+    q = np.array([p.positions for p in line.points])
+    poses = forward_kinematics(chain, q)
+    np.testing.assert_allclose(q[0], START, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(poses[-1], end_pose, rtol=0, atol=1e-9)
+    direction = end_pose[:3, 3] - start_pose[:3, 3]
+    along = (poses[:, :3, 3] - start_pose[:3, 3]) @ direction / (direction @ direction)
+    off_line = poses[:, :3, 3] - start_pose[:3, 3] - along[:, None] * direction
+    assert np.abs(off_line).max() < 1e-9 and (np.diff(along) >= -1e-12).all()
+    # The orientation turns about one fixed axis, in step with the position (slerp).
+    turned = np.einsum('ji,kjl->kil', start_pose[:3, :3], poses[:, :3, :3])
+    angles = np.arccos(np.clip((np.trace(turned, axis1=1, axis2=2) - 1.0) / 2.0, -1.0, 1.0))
+    np.testing.assert_allclose(angles, angles[-1] * along, rtol=0, atol=1e-8)
     assert node.poll() is None

@@ -17,7 +17,8 @@ import numpy as np
 from robot_kinematics import report
 from robot_kinematics.core.dynamics import TERM_NAMES, TorqueTerms
 from robot_kinematics.core.ik6 import CONFIGURATIONS, IKStatus
-from robot_kinematics.core.rotations import pose_matrices
+from robot_kinematics.core.pose_line import PoseLine
+from robot_kinematics.core.rotations import pose_matrices, quaternions_from_matrices
 from robot_kinematics.core.state_estimator import NANOSECONDS
 from robot_kinematics.core.trajectory import LineTrajectory
 from robot_kinematics.core.validation import preview
@@ -96,7 +97,8 @@ def joint_state(header: Header, names, positions=(), efforts=(), velocities=()) 
                       velocity=array('d', velocities), effort=array('d', efforts))
 
 
-def trajectory_message(header: Header, joint_names, move: LineTrajectory) -> JointTrajectory:
+def trajectory_message(header: Header, joint_names,
+                       move: LineTrajectory | PoseLine) -> JointTrajectory:
     """Build the joint-space trajectory of a sampled move: positions, velocities, accelerations."""
     points = [JointTrajectoryPoint(positions=array('d', q), velocities=array('d', qd),
                                    accelerations=array('d', qdd),
@@ -106,14 +108,19 @@ def trajectory_message(header: Header, joint_names, move: LineTrajectory) -> Joi
     return JointTrajectory(header=header, joint_names=list(joint_names), points=points)
 
 
-def path_message(header: Header, move: LineTrajectory) -> Path:
-    """Build a ``nav_msgs/Path`` of a move's tool positions (identity orientations)."""
+def path_message(header: Header, move: LineTrajectory | PoseLine) -> Path:
+    """Build a ``nav_msgs/Path`` of a move's tool poses (identity orientations for a point)."""
+    rotation = getattr(move, 'rotation', None)
+    quaternions = ([(0.0, 0.0, 0.0, 1.0)] * len(move.time) if rotation is None
+                   else quaternions_from_matrices(rotation).tolist())
     poses = []
-    for t, (x, y, z) in zip(move.time.tolist(), move.position.tolist()):
+    for t, (x, y, z), (qx, qy, qz, qw) in zip(move.time.tolist(), move.position.tolist(),
+                                              quaternions):
         pose = PoseStamped(header=Header(stamp=time_after(header.stamp, t),
                                          frame_id=header.frame_id))
         pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = x, y, z
-        pose.pose.orientation.w = 1.0
+        orientation = pose.pose.orientation
+        orientation.x, orientation.y, orientation.z, orientation.w = qx, qy, qz, qw
         poses.append(pose)
     return Path(header=header, poses=poses)
 

@@ -4,12 +4,13 @@
 Following ``robot_description``, the one source of an arm's model.
 
 ``ik_service_node`` reads the 6-joint chain it solves from it (:func:`follow` with
-its own reader). ``trajectory_node`` reads the paper's 3-link arm (lengths, point
+its own reader). Both other nodes read the paper's 3-link arm (lengths, point
 masses, rotor inertias, gravity, joint names) from the ``robot_description``
 topic (``std_msgs/String``; from transient-local publishers, as
 ``robot_state_publisher`` and ``description_node`` are, and volatile ones alike);
-``dynamics_node`` that arm too, else any chain with inertials
-(:func:`dynamics_model`). Until a description arrives they use the paper's arm;
+else, ``dynamics_node`` any chain with inertials (:func:`dynamics_model`) and
+``trajectory_node`` a 6-joint chain (:func:`line_model`). Until a description
+arrives they use the paper's arm;
 a description a node cannot take is refused with a warning naming what differs,
 and the node keeps the arm it has. A description larger than
 :data:`MAX_DESCRIPTION_BYTES` is refused before it is converted.
@@ -53,6 +54,29 @@ def dynamics_model(node, text: str) -> ThreeLinkArm | ChainInertia:
             return _named_within_limit(node, chain_inertia_from_urdf(text))
         except ValueError as chain_error:
             raise ValueError(f'{paper_error}; as a chain: {chain_error}') from None
+
+
+def line_model(node, text: str) -> ThreeLinkArm | ChainInertia:
+    """
+    Read the arm whose straight lines a description gives: the paper's 3-link arm or 6 joints.
+
+    As :func:`dynamics_model`, refusing a chain of another number of joints: the
+    3-link arm's lines are of its tool point, a 6-joint arm's of its tool pose.
+    """
+    model = dynamics_model(node, text)
+    if isinstance(model, ChainInertia) and model.chain.n_joints != 6:
+        raise ValueError(f'{_why_not_paper(node, text)}; as a chain: straight lines need the '
+                         f"paper's 3-link arm or a 6-joint chain, this one has "
+                         f'{model.chain.n_joints} joints')
+    return model
+
+
+def _why_not_paper(node, text: str) -> str:
+    try:
+        three_link_arm(node, text)
+    except ValueError as error:
+        return str(error)
+    return "the paper's 3-link arm"
 
 
 def _named_within_limit(node, model):

@@ -1,15 +1,19 @@
 # Copyright 2026 The robot_kinematics authors
 # SPDX-License-Identifier: Apache-2.0
 """
-``trajectory_node``: the 3-link arm's straight-line move as a JointTrajectory.
+``trajectory_node``: a straight-line move of the tool as a JointTrajectory.
 
 Publishes ``joint_trajectory`` (positions, velocities, accelerations),
 ``tool_path`` (``nav_msgs/Path``) and ``peak_tool_speed`` (``std_msgs/Float64``,
 the speed the move uses, m/s), all latched; regenerates and republishes
 once after each accepted parameter change that alters a value, and rejects a
-change that gives no valid move (keeping the last one). The arm's geometry and
-joint names come from ``robot_description`` (:mod:`robot_kinematics.ros.description`);
-a new arm regenerates the move. With ``fastest`` the move runs at the highest
+change that gives no valid move (keeping the last one). The arm comes from
+``robot_description`` (:mod:`robot_kinematics.ros.description`), and a new arm
+regenerates the move: for the paper's 3-link arm the tool point runs from
+``start`` to ``end`` on the ``elbow`` branch; for a 6-joint chain the tool pose
+runs from the pose of ``start_joints`` to ``end`` and ``end_quaternion``, the
+orientation slerped, on the IK branch of the start
+(:func:`~robot_kinematics.core.pose_line.pose_line`). With ``fastest`` the move runs at the highest
 peak speed within ``torque_limits`` (:mod:`robot_kinematics.core.speed_limit`)
 instead of ``peak_speed``. Units: m, m/s, s, rad, N m.
 """
@@ -18,8 +22,11 @@ from nav_msgs.msg import Path
 from rclpy.node import Node
 from robot_kinematics import paper
 from robot_kinematics.core.arm3 import ELBOWS
+from robot_kinematics.core.chain_dynamics import ChainInertia
 from robot_kinematics.core.models import ThreeLinkArm
-from robot_kinematics.core.speed_limit import max_peak_speed
+from robot_kinematics.core.pose_line import pose_line
+from robot_kinematics.core.rotations import pose_matrices
+from robot_kinematics.core.speed_limit import max_line_speed, max_peak_speed
 from robot_kinematics.core.trajectory import MAX_SAMPLES, PROFILES, straight_line
 from robot_kinematics.core.validation import shorten
 from robot_kinematics.ros import conversions, description, parameters, runner
@@ -30,13 +37,16 @@ from trajectory_msgs.msg import JointTrajectory
 
 PARAMETERS = {
     'base_frame': Spec('base_link', 'frame of the tool path (REP 105)'),
-    'start': Spec(list(paper.LINE_START), 'start point P1, m, base frame'),
+    'start': Spec(list(paper.LINE_START), 'start point P1, m, base frame (3-link arm)'),
     'end': Spec(list(paper.LINE_END), 'end point P2, m, base frame'),
+    'start_joints': Spec([0.0] * 6, 'start configuration of a 6-joint arm, rad'),
+    'end_quaternion': Spec([0.0, 0.0, 0.0, 1.0], 'end orientation of the tool of a 6-joint '
+                                                 'arm, x y z w, base frame'),
     'peak_speed': Spec(paper.PEAK_SPEEDS[0], 'highest tool speed, m/s', 1e-6, 1e3),
     'profile': Spec('quintic', f'speed profile: {" | ".join(PROFILES)}'),
     'period': Spec(0.01, 'sample period, s', 1e-6, 60.0),
     'elbow': Spec(ELBOWS[0], f'elbow branch: {" | ".join(ELBOWS)} (up: theta3 <= 0)'),
-    'torque_limits': Spec([0.0, 0.0, 0.0], 'largest |torque| of joints 1..3, N m; all 0: none'),
+    'torque_limits': Spec([0.0, 0.0, 0.0], 'largest |torque| of each joint, N m; all 0: none'),
     'fastest': Spec(False, 'run at the highest peak speed within torque_limits (peak_speed is '
                            'then unused)'),
     'max_samples': Spec(MAX_SAMPLES, 'largest accepted number of samples of the move', 2,
@@ -45,20 +55,32 @@ PARAMETERS = {
 }
 
 
-def build_move(values: dict, arm: ThreeLinkArm) -> dict:
+def build_move(values: dict, arm: ThreeLinkArm | ChainInertia) -> dict:
     """Build the sampled move of a full parameter set and arm; ValueError when there is none."""
     frame = parameters.frame(values['base_frame'], 'base_frame', values['max_name_length'])
-    start = parameters.floats(values['start'], 'start', 3)
     end = parameters.floats(values['end'], 'end', 3)
-    limits = parameters.floats(values['torque_limits'], 'torque_limits', 3)
-    limited = limits != (0.0, 0.0, 0.0)
+    limits = tuple(float(v) for v in values['torque_limits'])
+    limited = any(limits)
+    if limited:
+        limits = parameters.floats(limits, 'torque_limits', len(arm.joint_names))
     if values['fastest'] and not limited:
-        raise ValueError('fastest needs torque_limits (three torques > 0 N m)')
-    allowed = (max_peak_speed(arm, start, end, limits, values['profile'], values['elbow'])
-               if limited else None)
-    speed = allowed.peak_speed if values['fastest'] else values['peak_speed']
-    move = straight_line(arm, start, end, speed, values['period'], values['profile'],
-                         values['elbow'], values['max_samples'])
+        raise ValueError('fastest needs torque_limits (a torque > 0 N m for each joint)')
+    if isinstance(arm, ThreeLinkArm):
+        start = parameters.floats(values['start'], 'start', 3)
+        allowed = (max_peak_speed(arm, start, end, limits, values['profile'], values['elbow'])
+                   if limited else None)
+        speed = allowed.peak_speed if values['fastest'] else values['peak_speed']
+        move = straight_line(arm, start, end, speed, values['period'], values['profile'],
+                             values['elbow'], values['max_samples'])
+    else:
+        start_q = parameters.floats(values['start_joints'], 'start_joints', 6)
+        end_pose = pose_matrices(end, parameters.floats(values['end_quaternion'],
+                                                        'end_quaternion', 4))
+        allowed = (max_line_speed(arm, start_q, end_pose, limits, values['profile'])
+                   if limited else None)
+        speed = allowed.peak_speed if values['fastest'] else values['peak_speed']
+        move = pose_line(arm.chain, start_q, end_pose, speed, values['period'],
+                         values['profile'], values['max_samples'])
     return {'move': move, 'frame': frame, 'joint_names': arm.joint_names, 'speed': speed,
             'allowed': allowed}
 
@@ -76,10 +98,11 @@ class TrajectoryNode(Node):
         self._publish(parameters.manage(self, PARAMETERS,
                                         lambda values: build_move(values, self._arm),
                                         self._publish))
-        description.follow(self, self._use_arm)
+        description.follow(self, self._use_arm, read=description.line_model,
+                           describe=description.describe_model)
         runner.watch_namesakes(self)
 
-    def _use_arm(self, arm: ThreeLinkArm) -> None:
+    def _use_arm(self, arm: ThreeLinkArm | ChainInertia) -> None:
         self._arm = arm
         try:
             built = build_move(parameters.current_values(self, PARAMETERS), arm)
