@@ -37,11 +37,15 @@ class DHRobot:
     upper: tuple[float, ...]
     offsets: tuple[float, ...] = (0.0,) * 6
     source: str = ''
+    inertials: tuple = ()
+    """Per link ``(mass kg, centre m, (ixx, iyy, izz) kg m^2)`` in its DH frame, if published."""
+    rotors: tuple | None = None
+    """Per joint ``(rotor inertia kg m^2, gear ratio)``, if published."""
 
     def urdf(self) -> str:
         """Write this arm's URDF, ``base_link`` to ``tool0`` equal to ``A_1 ... A_6``."""
         return dh_urdf(self.name, self.d, self.a, self.alpha, self.lower, self.upper,
-                       self.offsets)
+                       self.offsets, inertials=self.inertials or None, rotors=self.rotors)
 
 
 ROBOTS = {robot.name: robot for robot in (
@@ -57,8 +61,19 @@ ROBOTS = {robot.name: robot for robot in (
             alpha=(HALF_PI, 0.0, -HALF_PI, HALF_PI, -HALF_PI, 0.0),
             lower=tuple(v * DEG for v in (-160, -45, -225, -110, -100, -266)),
             upper=tuple(v * DEG for v in (160, 225, 45, 170, 100, 266)),
+            inertials=((0.0, (0.0, 0.0, 0.0), (0.0, 0.35, 0.0)),
+                       (17.4, (-0.3638, 0.006, 0.2275), (0.13, 0.524, 0.539)),
+                       (4.8, (-0.0203, -0.0141, 0.07), (0.066, 0.086, 0.0125)),
+                       (0.82, (0.0, 0.019, 0.0), (1.8e-3, 1.3e-3, 1.8e-3)),
+                       (0.34, (0.0, 0.0, 0.0), (0.3e-3, 0.4e-3, 0.3e-3)),
+                       (0.09, (0.0, 0.0, 0.032), (0.15e-3, 0.15e-3, 0.04e-3))),
+            rotors=((200e-6, 62.6111), (200e-6, 107.815), (200e-6, 53.7063),
+                    (33e-6, 76.0364), (33e-6, 71.923), (33e-6, 76.686)),
             source='Corke, Robotics Toolbox Puma560 (standard DH after Armstrong, Khatib and '
-                   'Burdick 1986; Corke and Armstrong-Helouvry 1994), its joint limits'),
+                   'Burdick 1986; Corke and Armstrong-Helouvry 1994), its joint limits; the '
+                   'link masses, centres and principal inertias (DH frames) measured by '
+                   'Armstrong, Khatib and Burdick 1986, the motor inertias and gear ratios '
+                   '(magnitudes) as that model gives them'),
     DHRobot('irb120', d=(0.29, 0.0, 0.0, 0.302, 0.0, 0.072),
             a=(0.0, 0.27, 0.07, 0.0, 0.0, 0.0),
             alpha=(-HALF_PI, 0.0, -HALF_PI, HALF_PI, -HALF_PI, 0.0),

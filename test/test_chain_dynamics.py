@@ -61,16 +61,23 @@ def test_the_three_link_arm_through_its_urdf_is_the_papers_closed_form(rng):
                                    atol=1e-12, err_msg=name)
 
 
-@pytest.mark.parametrize('name, seed', [('ur5e', 1), ('puma560', 2)])
+@pytest.mark.parametrize('name, seed', [('ur5e', 1), ('puma560', 2), ('puma560', None)])
 def test_every_term_equals_pinocchios_split(name, seed, rng):
-    text = with_inertials(name, seed)
-    model = chain_inertia_from_urdf(text, tip='payload')
+    """Seeded inertials and rotors, or (seed None) the shipped URDF's published ones."""
+    if seed is None:
+        text = (ROOT / 'urdf' / 'robots' / f'{name}.urdf').read_text()
+        model = chain_inertia_from_urdf(text)
+        rotors = np.array(model.rotor_inertias)
+        assert model.masses[1] == 17.4 and rotors[1] == pytest.approx(200e-6 * 107.815 ** 2)
+    else:
+        text = with_inertials(name, seed)
+        model = chain_inertia_from_urdf(text, tip='payload')
+        rotors = rng.uniform(0.0, 0.5, 6)
+        model = type(model)(model.chain, model.masses, model.centres, model.inertias,
+                            tuple(rotors), model.gravity)
     pin_model = pinocchio.buildModelFromXML(text)
-    rotors = rng.uniform(0.0, 0.5, 6)
     pin_model.armature = rotors
     pin_model.gravity.linear = np.array(model.gravity)  # the URDF gives none: standard gravity
-    model = type(model)(model.chain, model.masses, model.centres, model.inertias,
-                        tuple(rotors), model.gravity)
     data = pin_model.createData()
     q, qd, qdd = states(rng, 6)
     terms = chain_torque_terms(model, q, qd, qdd)
@@ -98,9 +105,14 @@ def test_every_term_equals_pinocchios_split(name, seed, rng):
                                                                   qdd[k]), rtol=0, atol=1e-9)
 
 
-def test_power_balances_the_rate_of_kinetic_energy_along_a_smooth_move():
+PUMA_560 = ROOT / 'urdf' / 'robots' / 'puma560.urdf'
+
+
+@pytest.mark.parametrize('text', [with_inertials('ur5e', 3), PUMA_560.read_text()],
+                         ids=['ur5e seeded', 'puma560 published'])
+def test_power_balances_the_rate_of_kinetic_energy_along_a_smooth_move(text):
     """d/dt (qd^T (M + J) qd / 2) = qd . (tau - g), by central differences of a sine move."""
-    model = chain_inertia_from_urdf(with_inertials('ur5e', 3), tip='payload')
+    model = chain_inertia_from_urdf(text)
     time = np.linspace(0.0, 2.0, 4001)
     step = time[1] - time[0]
     phase = np.arange(6)[None, :]

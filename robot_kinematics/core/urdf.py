@@ -78,6 +78,10 @@ class _Link:
     """Corners of the polyline drawn from the link's origin, link frame, m."""
     mass: float | None = None
     mass_xyz: tuple = (0.0, 0.0, 0.0)
+    mass_rpy: tuple = (0.0, 0.0, 0.0)
+    """Orientation of the inertia's principal axes in the link frame (URDF rpy), rad."""
+    principal_inertia: tuple = (0.0, 0.0, 0.0)
+    """``ixx, iyy, izz`` about the centre of mass along those axes, kg m^2."""
 
 
 def six_link_urdf(arm: SixLinkArm = SixLinkArm()) -> str:
@@ -87,7 +91,8 @@ def six_link_urdf(arm: SixLinkArm = SixLinkArm()) -> str:
                    joint_names=chain.joint_names)
 
 
-def dh_urdf(robot_name: str, d, a, alpha, lower, upper, offsets=None, joint_names=None) -> str:
+def dh_urdf(robot_name: str, d, a, alpha, lower, upper, offsets=None, joint_names=None,
+            inertials=None, rotors=None) -> str:
     r"""
     Write the URDF of a standard-DH revolute arm: ``base_link`` to ``tool0`` is ``A_1 ... A_n``.
 
@@ -96,6 +101,14 @@ def dh_urdf(robot_name: str, d, a, alpha, lower, upper, offsets=None, joint_name
     which is the URDF origin ``xyz = (a_i cos o_i, a_i sin o_i, d_i)``,
     ``rpy = (alpha_i, 0, o_i)``; ``tool0`` likewise after the last joint. A
     joint with infinite limits is ``continuous``. Units: m, rad.
+
+    ``inertials``, one ``(mass, centre, (ixx, iyy, izz))`` per link (kg, m,
+    kg m^2), are given in DH frame ``i`` (the frame at the end of ``A_i``, as
+    published tables give them) with principal axes along that frame's; in link
+    ``i``'s URDF frame the centre is ``R_z(o) R_x(alpha) c + (a cos o, a sin o,
+    d)`` and the axes turned by ``rpy = (alpha, 0, o)``. ``rotors``, one
+    ``(rotor inertia, gear ratio)`` per joint, become Drake's transmission
+    elements; the reflected inertia is ``J G^2``.
     """
     n = len(d)
     offsets = (0.0,) * n if offsets is None else tuple(offsets)
@@ -108,7 +121,8 @@ def dh_urdf(robot_name: str, d, a, alpha, lower, upper, offsets=None, joint_name
     links = [_Link('base_link')]
     joints = []
     for i, name in enumerate(joint_names):
-        links.append(_Link(f'link_{i + 1}', ((0.0, 0.0, d[i]), fixed_part(i)[0])))
+        links.append(_Link(f'link_{i + 1}', ((0.0, 0.0, d[i]), fixed_part(i)[0]),
+                           **_dh_inertial(inertials[i], *fixed_part(i)) if inertials else {}))
         xyz, rpy = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0)) if i == 0 else fixed_part(i - 1)
         limited = lower[i] > -math.inf or upper[i] < math.inf
         joints.append(_Joint(name, 'revolute' if limited else 'continuous', links[i].name,
@@ -116,7 +130,19 @@ def dh_urdf(robot_name: str, d, a, alpha, lower, upper, offsets=None, joint_name
                              limits=(lower[i], upper[i]) if limited else None))
     joints.append(_Joint('tool0_joint', 'fixed', links[-1].name, 'tool0', *fixed_part(n - 1)))
     links.append(_Link('tool0'))
-    return _write(robot_name, links, joints)
+    dynamics = None if rotors is None else (joint_names, *zip(*rotors))
+    return _write(robot_name, links, joints, dynamics)
+
+
+def _dh_inertial(inertial, xyz, rpy) -> dict:
+    """Place an inertial given in DH frame i in link i's URDF frame (``dh_urdf``)."""
+    mass, centre, principal = inertial
+    roll, _, yaw = rpy
+    c, s = math.cos(roll), math.sin(roll)
+    x, y, z = centre[0], c * centre[1] - s * centre[2], s * centre[1] + c * centre[2]  # R_x
+    c, s = math.cos(yaw), math.sin(yaw)
+    placed = (c * x - s * y + xyz[0], s * x + c * y + xyz[1], z + xyz[2])  # R_z, then offset
+    return {'mass': mass, 'mass_xyz': placed, 'mass_rpy': rpy, 'principal_inertia': principal}
 
 
 def three_link_urdf(arm: ThreeLinkArm = ThreeLinkArm()) -> str:
@@ -152,10 +178,11 @@ def _write(robot_name: str, links: list, joints: list, dynamics: ThreeLinkArm = 
         if link.mass is not None:
             inertial = ElementTree.SubElement(element, 'inertial')
             ElementTree.SubElement(inertial, 'origin', xyz=_numbers(link.mass_xyz),
-                                   rpy='0.0 0.0 0.0')
+                                   rpy=_numbers(link.mass_rpy))
             ElementTree.SubElement(inertial, 'mass', value=_number(link.mass))
-            ElementTree.SubElement(inertial, 'inertia', ixx='0.0', ixy='0.0', ixz='0.0',
-                                   iyy='0.0', iyz='0.0', izz='0.0')
+            ixx, iyy, izz = map(_number, link.principal_inertia)
+            ElementTree.SubElement(inertial, 'inertia', ixx=ixx, ixy='0.0', ixz='0.0',
+                                   iyy=iyy, iyz='0.0', izz=izz)
     for joint in joints:
         element = ElementTree.SubElement(robot, 'joint', name=joint.name, type=joint.kind)
         ElementTree.SubElement(element, 'parent', link=joint.parent)
@@ -167,15 +194,19 @@ def _write(robot_name: str, links: list, joints: list, dynamics: ThreeLinkArm = 
         if joint.limits is not None:
             ElementTree.SubElement(element, 'limit', lower=_number(joint.limits[0]),
                                    upper=_number(joint.limits[1]), effort='0', velocity='0')
-    if dynamics is not None:
-        _write_dynamics(robot, dynamics)
+    if isinstance(dynamics, ThreeLinkArm):
+        _write_dynamics(robot, dynamics.joint_names, dynamics.actuator_inertias)
+        ElementTree.SubElement(robot, f'{{{PROJECT}}}gravity', value=_number(dynamics.gravity))
+    elif dynamics is not None:
+        _write_dynamics(robot, *dynamics)
     ElementTree.indent(robot)
     return '<?xml version="1.0"?>\n' + ElementTree.tostring(robot, encoding='unicode') + '\n'
 
 
-def _write_dynamics(robot, arm: ThreeLinkArm) -> None:
-    """Add the rotor inertias (as transmissions) and gravity that URDF has no element for."""
-    for name, inertia in zip(arm.joint_names, arm.actuator_inertias):
+def _write_dynamics(robot, joint_names, rotor_inertias, gear_ratios=None) -> None:
+    """Add the rotor inertias and gear ratios (as transmissions) that URDF has no element for."""
+    gear_ratios = gear_ratios or (None,) * len(joint_names)
+    for name, inertia, ratio in zip(joint_names, rotor_inertias, gear_ratios):
         transmission = ElementTree.SubElement(robot, 'transmission', name=f'{name}_transmission')
         ElementTree.SubElement(transmission, 'type').text = (
             'transmission_interface/SimpleTransmission')
@@ -184,7 +215,8 @@ def _write_dynamics(robot, arm: ThreeLinkArm) -> None:
         actuator = ElementTree.SubElement(transmission, 'actuator', name=f'{name}_actuator')
         ElementTree.SubElement(actuator, 'mechanicalReduction').text = '1'
         ElementTree.SubElement(actuator, f'{{{DRAKE}}}rotor_inertia', value=_number(inertia))
-    ElementTree.SubElement(robot, f'{{{PROJECT}}}gravity', value=_number(arm.gravity))
+        if ratio is not None:
+            ElementTree.SubElement(actuator, f'{{{DRAKE}}}gear_ratio', value=_number(ratio))
 
 
 def read_dynamics(robot, joint_names) -> dict:

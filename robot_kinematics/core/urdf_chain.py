@@ -175,8 +175,8 @@ def _link_inertia(link, placement: np.ndarray):
 def _combined(parts):
     """One body of several: total mass, common centre, inertia about it (parallel axes)."""
     mass = sum(part[0] for part in parts)
-    if mass == 0.0:
-        return 0.0, np.zeros(3), np.zeros((3, 3))
+    if mass == 0.0:  # rotational inertia alone (a rotor, Puma's link 1): the same about any point
+        return 0.0, np.zeros(3), sum(part[2] for part in parts)
     centre = sum(part[0] * part[1] for part in parts) / mass
     inertia = np.zeros((3, 3))
     for part_mass, part_centre, part_inertia in parts:
