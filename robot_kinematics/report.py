@@ -85,7 +85,8 @@ def table1_text(records: list[dict]) -> str:
 def speed_limit_record(limit, torque_limits, profile: str, elbow: str) -> dict:
     """Turn a :class:`~robot_kinematics.core.speed_limit.SpeedLimit` into the README's keys."""
     return {'peak_speed_m_s': limit.peak_speed, 'binding_joint': limit.joint + 1,
-            'time_s': limit.time, 'torque_nm': limit.torque,
+            'time_s': limit.time, 'binds': limit.binds,
+            'torque_nm': None if limit.binds == 'velocity' else limit.torque,
             'torque_limits_nm': [float(v) for v in torque_limits], 'profile': profile,
             'elbow': elbow}
 
@@ -97,7 +98,8 @@ def speed_limit_text(record: dict) -> str:
     return (f"fastest peak tool speed: {record['peak_speed_m_s']:.6f} m/s "
             f"({record['profile']} profile{elbow}, limits {limits} N m)\n"
             f"it binds at joint {record['binding_joint']}, t = {record['time_s']:.4f} s, "
-            f"tau = {record['torque_nm']:.4f} N m")
+            + ('its velocity limit' if record['torque_nm'] is None
+               else f"tau = {record['torque_nm']:.4f} N m"))
 
 
 def torque_peaks_text(summary: list[dict], profile: str, elbow: str) -> str:

@@ -106,3 +106,47 @@ def _period(speed):
     from robot_kinematics.core.trajectory import move_duration
     start = forward_kinematics(UR5E, START)[:3, 3]
     return move_duration(start, end_pose()[:3, 3], speed) / 401
+
+
+def with_velocity_limits(chain, rates):
+    """Give ``chain`` joint velocity limits, rad/s (the reading from a URDF is tested apart)."""
+    import dataclasses
+    return dataclasses.replace(chain, velocity_limits=tuple(rates))
+
+
+def test_the_urdf_velocity_limits_are_read_and_0_means_none():
+    text = (ROOT / 'urdf' / 'robots' / 'puma560.urdf').read_text()
+    assert chain_from_urdf(text).velocity_limits == ()  # velocity="0" throughout: none given
+    limited = text.replace('effort="0" velocity="0"', 'effort="0" velocity="2.5"', 1)
+    rates = chain_from_urdf(limited).velocity_limits
+    assert rates[0] == 2.5 and all(r == np.inf for r in rates[1:])
+    with pytest.raises(ValueError, match='velocity must be a rate >= 0'):
+        chain_from_urdf(text.replace('velocity="0"', 'velocity="-1"', 1))
+
+
+def test_velocity_limits_refuse_a_faster_line_and_bound_the_fastest():
+    """Issue 17.3: the URDF's joint velocity limits bound the speed, checked by bisection."""
+    from robot_kinematics.core.speed_limit import max_line_speed
+    free = pose_line(UR5E, START, end_pose(), 0.25, 0.004)
+    rates = np.abs(free.qd).max(axis=0) * np.array([1.2, 0.8, 1.5, 1.1, 1.3, 1.4])
+    chain = with_velocity_limits(UR5E, rates)  # joint 2 at 0.8 of what 0.25 m/s needs
+    with pytest.raises(SampleError, match='joint 2 would turn at .* beyond its velocity limit'):
+        pose_line(chain, START, end_pose(), 0.25, 0.004)
+
+    def within(speed):
+        try:
+            pose_line(chain, START, end_pose(), speed, _period(speed))
+        except SampleError:
+            return False
+        return True
+
+    low, high = 1e-3, 1.0
+    for _ in range(50):
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if within(middle) else (low, middle)
+    model = chain_inertia_from_urdf(with_inertials('ur5e', 5), tip='payload')
+    model = type(model)(chain, model.masses, model.centres, model.inertias, (0.1,) * 6,
+                        model.gravity)
+    limit = max_line_speed(model, START, end_pose(), [1e6] * 6, samples=401)
+    assert limit.binds == 'velocity' and limit.joint == 1
+    assert limit.peak_speed == pytest.approx(low, rel=1e-6)

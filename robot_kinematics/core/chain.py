@@ -62,6 +62,9 @@ class SerialChain:
         Each joint's unit axis in its own frame.
     tip : tuple of float
         The tip link in the last joint's frame, 4x4 row-major.
+    velocity_limits : tuple of float
+        Largest ``|qd|`` of each joint, rad/s (inf where none is given); empty
+        when the chain has none.
     lower, upper : tuple of float
         Joint limits, rad; a continuous joint has infinite ones.
     base_link, tip_link : str
@@ -77,11 +80,16 @@ class SerialChain:
     upper: tuple[float, ...]
     base_link: str = 'base_link'
     tip_link: str = 'tool0'
+    velocity_limits: tuple[float, ...] = ()
 
     def __post_init__(self):
         n = len(self.joint_names)
         if not (len(self.origins) == len(self.axes) == len(self.lower) == len(self.upper) == n):
             raise ValueError('a chain needs one origin, axis and pair of limits per joint')
+        if self.velocity_limits and not (len(self.velocity_limits) == n and all(
+                v > 0.0 for v in self.velocity_limits)):
+            raise ValueError(f'velocity_limits must be none or {n} rates > 0 rad/s (inf for '
+                             f'none), got {self.velocity_limits}')
         for axis in self.axes:
             if abs(math.hypot(*axis) - 1.0) > 1e-9:
                 raise ValueError(f'joint axes must be unit vectors, got {axis}')

@@ -82,7 +82,7 @@ def axis_angle(rotation: np.ndarray) -> tuple[np.ndarray, float]:
 
 def pose_line(chain: SerialChain, start_q: npt.ArrayLike, end_pose: npt.ArrayLike,
               peak_speed: float, period: float, profile: str = 'quintic',
-              max_samples: int = MAX_SAMPLES) -> PoseLine:
+              max_samples: int = MAX_SAMPLES, rate_limited: bool = True) -> PoseLine:
     """
     Sample the Cartesian line from configuration ``start_q`` to ``end_pose`` (4x4).
 
@@ -90,8 +90,9 @@ def pose_line(chain: SerialChain, start_q: npt.ArrayLike, end_pose: npt.ArrayLik
     ------
     SampleError
         Naming the first sample and the reason where the line leaves the
-        workspace, meets a joint limit or crosses a singularity the branch
-        cannot pass; ValueError for a bad parameter.
+        workspace, meets a joint limit, crosses a singularity the branch
+        cannot pass or (``rate_limited``) turns a joint faster than the chain's
+        velocity limit; ValueError for a bad parameter.
 
     """
     if chain.n_joints != 6:
@@ -121,9 +122,41 @@ def pose_line(chain: SerialChain, start_q: npt.ArrayLike, end_pose: npt.ArrayLik
         raise SampleError(k, f'the line crosses a singularity at t = {time[k]:g} s (sample '
                           f'{k}: the condition number of the Jacobian is {condition[k]:.3g})')
     qd = np.linalg.solve(jacobian, twist[..., None])[..., 0]
+    if rate_limited:
+        _check_rates(chain, qd, time, peak_speed)
     bias = tip_acceleration(chain, q, qd, np.zeros_like(qd))
     qdd = np.linalg.solve(jacobian, (accelerations - bias)[..., None])[..., 0]
     return PoseLine(time, position, rotation, q, qd, qdd)
+
+
+def velocity_bound(chain: SerialChain, qd: np.ndarray, peak_speed: float):
+    """
+    Find the fastest peak speed the URDF's velocity limits allow on a sampled line.
+
+    The joint rates ``qd`` (N, 6) at ``peak_speed`` scale with it on a fixed path,
+    so the bound is ``peak_speed min_j (limit_j / max_t |qd_j|)``. Returns
+    ``(speed, joint, sample)`` of the binding joint, or None without limits.
+    """
+    if not chain.velocity_limits:
+        return None
+    with np.errstate(divide='ignore'):
+        ratio = np.array(chain.velocity_limits) / np.abs(qd)
+    k, joint = np.unravel_index(np.argmin(ratio), ratio.shape)
+    return peak_speed * float(ratio[k, joint]), int(joint), int(k)
+
+
+def _check_rates(chain, qd, time, peak_speed) -> None:
+    bound = velocity_bound(chain, qd, peak_speed)
+    if bound is not None and bound[0] < peak_speed * (1.0 - RATE_TOLERANCE):
+        speed, joint, k = bound
+        raise SampleError(k, f'joint {joint + 1} would turn at {abs(qd[k, joint]):.6g} rad/s '
+                          f'at t = {time[k]:g} s (sample {k}), beyond its velocity limit of '
+                          f'{chain.velocity_limits[joint]:g} rad/s: this line allows at most '
+                          f'{speed:.6g} m/s')
+
+
+RATE_TOLERANCE = 1e-12
+"""Relative excess over a velocity limit taken as rounding, so the bound itself passes."""
 
 
 def _follow_branch(chain, start_q, poses, time):

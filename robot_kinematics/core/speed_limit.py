@@ -29,7 +29,7 @@ from robot_kinematics.core.chain import chain_forward_kinematics
 from robot_kinematics.core.chain_dynamics import chain_torque_terms
 from robot_kinematics.core.dynamics import joint_torque_terms
 from robot_kinematics.core.models import ThreeLinkArm
-from robot_kinematics.core.pose_line import pose_line
+from robot_kinematics.core.pose_line import pose_line, velocity_bound
 from robot_kinematics.core.trajectory import MAX_SAMPLES, move_duration, straight_line
 from robot_kinematics.core.validation import finite_array
 
@@ -56,7 +56,11 @@ class SpeedLimit:
     time : float
         Time of the binding sample in the move at ``peak_speed``, s.
     torque : float
-        The binding joint's torque there, N m (``+-`` its limit).
+        The binding joint's torque there, N m (``+-`` its limit); NaN when a
+        velocity limit binds.
+    binds : str
+        ``'torque'``, or ``'velocity'`` where a URDF joint velocity limit binds
+        first (6-joint lines).
 
     """
 
@@ -64,6 +68,7 @@ class SpeedLimit:
     joint: int
     time: float
     torque: float
+    binds: str = 'torque'
 
 
 MAX_TORQUE = 1e9
@@ -110,11 +115,13 @@ def max_line_speed(model, start_q: npt.ArrayLike, end_pose: npt.ArrayLike,
                    torque_limits: npt.ArrayLike, profile: str = 'quintic',
                    samples: int = SAMPLES) -> SpeedLimit:
     """
-    Find the highest peak tool speed of a 6-joint arm's Cartesian line within torque limits.
+    Find the highest peak tool speed of a 6-joint arm's Cartesian line within its limits.
 
     The line of :func:`~robot_kinematics.core.pose_line.pose_line` from
     ``start_q`` to ``end_pose`` keeps its shape in normalised time too, so
-    ``tau = G + k^2 R`` and the bound of the module docstring hold unchanged.
+    ``tau = G + k^2 R`` and the bound of the module docstring hold unchanged;
+    the joint rates scale with ``k``, so the chain's velocity limits (from its
+    URDF) bound ``k`` too, and the lower bound is returned.
 
     Parameters
     ----------
@@ -134,10 +141,17 @@ def max_line_speed(model, start_q: npt.ArrayLike, end_pose: npt.ArrayLike,
     start = chain_forward_kinematics(model.chain, start_q)[:3, 3]
     duration = move_duration(start, np.asarray(end_pose)[:3, 3], REFERENCE_SPEED, profile)
     line = pose_line(model.chain, start_q, end_pose, REFERENCE_SPEED, duration / samples,
-                     profile, max_samples=samples + 1)
+                     profile, max_samples=samples + 1, rate_limited=False)
     terms = chain_torque_terms(model, line.q, line.qd, line.qdd)
-    return fastest(terms.gravity, terms.total - terms.gravity, limits, line.time,
-                   line.position)
+    allowed = fastest(terms.gravity, terms.total - terms.gravity, limits, line.time,
+                      line.position)
+    rates = velocity_bound(model.chain, line.qd, REFERENCE_SPEED)
+    if rates is not None and rates[0] < allowed.peak_speed:
+        speed, joint, k = rates
+        return SpeedLimit(peak_speed=speed, joint=joint,
+                          time=float(line.time[k] * REFERENCE_SPEED / speed),
+                          torque=float(np.nan), binds='velocity')
+    return allowed
 
 
 def _limits(torque_limits, n_joints: int, samples) -> np.ndarray:

@@ -187,7 +187,7 @@ def _combined(parts):
 
 def _chain(path: list, base: str, tip: str) -> SerialChain:
     """Fold the fixed joints of ``path`` (base to tip) into the movable ones' origins."""
-    names, origins, axes, lower, upper = [], [], [], [], []
+    names, origins, axes, lower, upper, rates = [], [], [], [], [], []
     pending = np.eye(4)
     for joint in path:
         kind, name = joint.get('type'), joint.get('name')
@@ -212,12 +212,27 @@ def _chain(path: list, base: str, tip: str) -> SerialChain:
         axes.append(tuple((axis / norm).tolist()))
         lower.append(low)
         upper.append(high)
+        rates.append(_velocity_limit(joint))
         pending = np.eye(4)
     if not names:
         raise ValueError(f'no movable joint between {preview(base)} and {preview(tip)}')
     return SerialChain(joint_names=tuple(names), origins=tuple(origins), axes=tuple(axes),
                        tip=tuple(pending.ravel().tolist()), lower=tuple(lower),
-                       upper=tuple(upper), base_link=base, tip_link=tip)
+                       upper=tuple(upper), base_link=base, tip_link=tip,
+                       velocity_limits=tuple(rates) if any(map(math.isfinite, rates)) else ())
+
+
+def _velocity_limit(joint) -> float:
+    """Read a joint's ``<limit velocity>``, rad/s; inf where it is absent or 0 (none given)."""
+    limit, name = joint.find('limit'), preview(joint.get('name'))
+    try:
+        rate = 0.0 if limit is None else float(limit.get('velocity', '0'))
+    except ValueError:
+        raise ValueError(f'joint {name}: velocity must be a number') from None
+    if not (math.isfinite(rate) and rate >= 0.0):
+        raise ValueError(f'joint {name}: velocity must be a rate >= 0 rad/s (0: none), got '
+                         f'{rate:g}')
+    return rate if rate > 0.0 else math.inf
 
 
 def _limits(joint) -> tuple[float, float]:

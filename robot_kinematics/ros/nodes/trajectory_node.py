@@ -125,7 +125,8 @@ class TrajectoryNode(Node):
         if allowed is not None:
             self.get_logger().info(
                 f'the torque limits allow {allowed.peak_speed:.6g} m/s (joint '
-                f'{allowed.joint + 1} binds at t = {allowed.time:.4g} s)')
+                f'{allowed.joint + 1} binds at t = {allowed.time:.4g} s'
+                + (', its velocity limit)' if allowed.binds == 'velocity' else ')'))
             if built['speed'] > allowed.peak_speed:
                 self.get_logger().warning(
                     f'peak_speed {built["speed"]:g} m/s is faster than the torque limits allow '
