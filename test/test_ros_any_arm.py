@@ -11,6 +11,7 @@ trajectory_node's line for that arm must be straight, its orientation slerped.
 """
 
 from array import array
+import contextlib
 
 import numpy as np
 import pinocchio
@@ -50,6 +51,23 @@ def arm(launch, client_node):
     client_node.destroy_publisher(publisher)
 
 
+@contextlib.contextmanager
+def endpoints(client_node, *handles):
+    """Destroy the publishers and subscriptions ``handles`` of ``client_node`` on leaving."""
+    try:
+        yield handles
+    finally:
+        for handle in handles:
+            (client_node.destroy_publisher if hasattr(handle, 'publish')
+             else client_node.destroy_subscription)(handle)
+
+
+def newest(client_node, received: list, matches, what: str):
+    """Wait until a message in ``received`` ``matches``; return the newest that does."""
+    ros_client.wait_until(client_node, lambda: any(map(matches, received)), TIMEOUT, what)
+    return [message for message in received if matches(message)][-1]
+
+
 def motion(t):
     """Give a smooth move of the six joints: q, qd, qdd at times t (N,), rad, rad/s, rad/s^2."""
     amplitude, rate = np.linspace(0.3, 0.8, 6), np.linspace(1.0, 2.0, 6)
@@ -64,24 +82,20 @@ def test_a_trajectory_of_a_six_joint_arm_is_pinocchios_split(client_node, arm):
     times = np.linspace(0.0, 2.0, POINTS)
     q, qd, qdd = motion(times)
     profiles = []
-    subscription = client_node.create_subscription(JointTorqueProfile, '/ur/joint_torque_profile',
-                                                   profiles.append, LATCHED)
-    publisher = client_node.create_publisher(JointTrajectory, '/ur/joint_trajectory', VOLATILE)
     trajectory = JointTrajectory(joint_names=NAMES, points=[
         JointTrajectoryPoint(positions=array('d', q[k]), velocities=array('d', qd[k]),
                              accelerations=array('d', qdd[k]),
                              time_from_start=duration_from_seconds(float(times[k])))
         for k in range(POINTS)])
-    try:
+    with endpoints(client_node, client_node.create_subscription(
+            JointTorqueProfile, '/ur/joint_torque_profile', profiles.append, LATCHED),
+            client_node.create_publisher(JointTrajectory, '/ur/joint_trajectory',
+                                         VOLATILE)) as (_, publisher):
         ros_client.wait_until(client_node, lambda: publisher.get_subscription_count() >= 1,
                               TIMEOUT, 'the trajectory subscription')
         publisher.publish(trajectory)
-        ros_client.wait_until(client_node, lambda: any(
-            len(p.time_from_start) == POINTS for p in profiles), TIMEOUT, 'the profile')
-    finally:
-        client_node.destroy_publisher(publisher)
-        client_node.destroy_subscription(subscription)
-    profile = [p for p in profiles if len(p.time_from_start) == POINTS][-1]
+        profile = newest(client_node, profiles, lambda p: len(p.time_from_start) == POINTS,
+                         'the profile')
     assert list(profile.joint_names) == NAMES
     terms, zero = profile_terms(profile), np.zeros(6)
     for k in range(POINTS):
@@ -106,13 +120,13 @@ def test_live_states_of_a_six_joint_arm_give_pinocchios_gravity(client_node, arm
     node, model = arm
     data = model.createData()
     gravities = []
-    subscription = client_node.create_subscription(JointState, '/ur/live/gravity_torques',
-                                                   gravities.append, STREAM)
-    publisher = client_node.create_publisher(JointState, '/ur/joint_states', STREAM)
     order = [3, 0, 5, 1, 4, 2]
     times = 100.0 + 0.01 * np.arange(20)
     q, qd, _ = motion(times)
-    try:
+    with endpoints(client_node, client_node.create_subscription(
+            JointState, '/ur/live/gravity_torques', gravities.append, STREAM),
+            client_node.create_publisher(JointState, '/ur/joint_states', STREAM)) as (
+            _, publisher):
         ros_client.wait_until(client_node, lambda: publisher.get_subscription_count() >= 1,
                               TIMEOUT, 'the joint_states subscription')
         for k, t in enumerate(times):
@@ -123,9 +137,6 @@ def test_live_states_of_a_six_joint_arm_give_pinocchios_gravity(client_node, arm
                 velocity=array('d', list(qd[k, order]) + [0.0])))
         ros_client.wait_until(client_node, lambda: len(gravities) >= 10, TIMEOUT,
                               'live gravity torques')
-    finally:
-        client_node.destroy_publisher(publisher)
-        client_node.destroy_subscription(subscription)
     stamps = np.round(times * 1e9).astype(np.int64).tolist()
     for message in gravities:
         assert list(message.name) == NAMES
@@ -150,10 +161,10 @@ def test_a_six_joint_arm_gets_the_cartesian_line_of_its_parameters(launch, clien
     node = launch('trajectory_node', '-r', '__node:=ur_line', '-r', '__ns:=/line',
                   '-p', 'peak_speed:=0.2', alias='ur_line')
     trajectories = []
-    subscription = client_node.create_subscription(JointTrajectory, '/line/joint_trajectory',
-                                                   trajectories.append, LATCHED)
-    publisher = client_node.create_publisher(String, '/line/robot_description', LATCHED)
-    try:
+    with endpoints(client_node, client_node.create_subscription(
+            JointTrajectory, '/line/joint_trajectory', trajectories.append, LATCHED),
+            client_node.create_publisher(String, '/line/robot_description', LATCHED)) as (
+            _, publisher):
         publisher.publish(String(data=text))
         ros_client.wait_until(client_node, lambda: 'a chain of 6 joints' in
                               node.log_path.read_text(), TIMEOUT, 'the line node to take it')
@@ -163,12 +174,8 @@ def test_a_six_joint_arm_gets_the_cartesian_line_of_its_parameters(launch, clien
             'start_joints': START.tolist(), 'end': end_pose[:3, 3].tolist(),
             'end_quaternion': end_quaternion.tolist()}, TIMEOUT)
         assert results.successful, results.reason
-        ros_client.wait_until(client_node, lambda: any(
-            list(t.joint_names) == NAMES for t in trajectories), TIMEOUT, "the UR5e's line")
-    finally:
-        client_node.destroy_publisher(publisher)
-        client_node.destroy_subscription(subscription)
-    line = [t for t in trajectories if list(t.joint_names) == NAMES][-1]
+        line = newest(client_node, trajectories, lambda t: list(t.joint_names) == NAMES,
+                      "the UR5e's line")
     q = np.array([p.positions for p in line.points])
     poses = forward_kinematics(chain, q)
     np.testing.assert_allclose(q[0], START, rtol=0, atol=1e-12)
