@@ -119,30 +119,37 @@ def test_a_trajectory_of_a_six_joint_arm_is_pinocchios_split(client_node, arm):
 def test_live_states_of_a_six_joint_arm_give_pinocchios_gravity(client_node, arm):
     node, model = arm
     data = model.createData()
-    gravities = []
+    gravities, sent = [], []
     order = [3, 0, 5, 1, 4, 2]
-    times = 100.0 + 0.01 * np.arange(20)
-    q, qd, _ = motion(times)
+
+    def send_one_more():
+        """Publish the next state, 10 ms of stamps after the last (best effort: some may go)."""
+        t = 100.0 + 0.01 * len(sent)
+        q, qd, _ = (x[0] for x in motion(np.array([t])))
+        stamp = int(round(t * 1e9))
+        sent.append((stamp, q))
+        publisher.publish(JointState(
+            header=Header(stamp=time_from_nanoseconds(stamp)),
+            name=[NAMES[j] for j in order] + ['gripper'],
+            position=array('d', list(q[order]) + [0.1]),
+            velocity=array('d', list(qd[order]) + [0.0])))
+        return len(gravities) >= 10
+
     with endpoints(client_node, client_node.create_subscription(
             JointState, '/ur/live/gravity_torques', gravities.append, STREAM),
             client_node.create_publisher(JointState, '/ur/joint_states', STREAM)) as (
             _, publisher):
         ros_client.wait_until(client_node, lambda: publisher.get_subscription_count() >= 1,
                               TIMEOUT, 'the joint_states subscription')
-        for k, t in enumerate(times):
-            publisher.publish(JointState(
-                header=Header(stamp=time_from_nanoseconds(int(round(t * 1e9)))),
-                name=[NAMES[j] for j in order] + ['gripper'],
-                position=array('d', list(q[k, order]) + [0.1]),
-                velocity=array('d', list(qd[k, order]) + [0.0])))
-        ros_client.wait_until(client_node, lambda: len(gravities) >= 10, TIMEOUT,
-                              'live gravity torques')
-    stamps = np.round(times * 1e9).astype(np.int64).tolist()
+        # Until the node's reader has matched this writer too, best-effort states are lost:
+        # keep sending until ten have come back.
+        ros_client.wait_until(client_node, send_one_more, TIMEOUT, 'live gravity torques')
+    positions = dict(sent)
     for message in gravities:
         assert list(message.name) == NAMES
-        k = stamps.index(message.header.stamp.sec * 1_000_000_000 + message.header.stamp.nanosec)
-        np.testing.assert_allclose(message.position, q[k], rtol=0, atol=1e-12)
-        expected = pinocchio.computeGeneralizedGravity(model, data, configuration(model, q[k]))
+        q = positions[message.header.stamp.sec * 1_000_000_000 + message.header.stamp.nanosec]
+        np.testing.assert_allclose(message.position, q, rtol=0, atol=1e-12)
+        expected = pinocchio.computeGeneralizedGravity(model, data, configuration(model, q))
         np.testing.assert_allclose(message.effort, expected, rtol=0, atol=1e-9)
     assert node.poll() is None
 
