@@ -18,7 +18,7 @@ import pinocchio
 import pytest
 from robot_kinematics.core import forward_kinematics, SixLinkArm, solve_ik
 from robot_kinematics.core.angles import wrap_to_pi
-from robot_kinematics.core.chain import chain_forward_kinematics
+from robot_kinematics.core.chain import chain_forward_kinematics, chain_jacobian
 from robot_kinematics.core.ik_chain import as_paper_arm, classify
 from robot_kinematics.core.urdf_chain import chain_from_urdf
 from robot_kinematics.robots import ROBOTS
@@ -157,13 +157,43 @@ def test_the_solution_set_is_the_multi_seed_numeric_solvers(name):
 
 
 def singular_configurations(name, rng, count=200):
-    """Draw configurations on each singular set of the arm: straight wrist, stretched elbow."""
+    """
+    Draw configurations on and near each singular set of the arm.
+
+    The straight wrist (joint 5 at 0 or pi) and within 1e-7 rad of it, an elbow
+    at 0, and, for any arm, on and within 1e-7 rad of the joint-3 angle at which
+    the Jacobian's smallest singular value is least (a 1-degree grid, then 30
+    golden-section steps): the stretched or folded elbow, or the wrist centre on
+    axis 1 (the IRB 120's shoulder), whichever the arm has.
+    """
     chain = unlimited(chain_of(name))
-    q = rng.uniform(-np.pi, np.pi, (3, count, 6))
+    q = rng.uniform(-np.pi, np.pi, (5, count, 6))
     q[0, :, 4] = rng.choice([0.0, np.pi], count)  # wrist: axes 4 and 6 aligned
     q[1, :, 4] = rng.choice([0.0, np.pi], count) + rng.normal(0.0, 1e-7, count)
     q[2, :, 2] = 0.0  # an elbow at 0: stretched for the paper's arm, one case for the others
+    q[3, :, 2] = least_conditioned_elbow(chain, q[3])
+    q[4, :, 2] = least_conditioned_elbow(chain, q[4]) + rng.normal(0.0, 1e-7, count)
     return chain, q.reshape(-1, 6)
+
+
+def least_conditioned_elbow(chain, q):
+    """Find joint 3's angle (K,) that minimises the Jacobian's smallest singular value at q."""
+    def smallest(angles):
+        trial = np.repeat(q[:, None], angles.shape[1], axis=1)
+        trial[..., 2] = angles
+        _, jacobian = chain_jacobian(chain, trial.reshape(-1, 6))
+        return np.linalg.svd(jacobian, compute_uv=False)[:, -1].reshape(angles.shape)
+
+    grid = np.linspace(-np.pi, np.pi, 360, endpoint=False)
+    best = grid[np.argmin(smallest(np.broadcast_to(grid, (len(q), 360))), axis=1)]
+    low, high = best - grid[1] + grid[0], best + grid[1] - grid[0]
+    golden = (math.sqrt(5.0) - 1.0) / 2.0
+    for _ in range(30):
+        left, right = high - golden * (high - low), low + golden * (high - low)
+        values = smallest(np.stack([left, right], -1))
+        lower = values[:, 0] < values[:, 1]
+        low, high = np.where(lower, low, left), np.where(lower, right, high)
+    return 0.5 * (low + high)
 
 
 @pytest.mark.parametrize('name', sorted(ROBOTS) + ['paper'])

@@ -70,14 +70,36 @@ def normal_to(axis):
     return normal / np.linalg.norm(normal)
 
 
+def _pose_error(chain, q, poses):
+    """Jacobian (K, 6, 6) and the twist (K, 6) from the pose of ``q`` to ``poses``."""
+    fk, jacobian = chain_jacobian(chain, q)
+    turn_left = poses[:, :3, :3] @ np.swapaxes(fk[:, :3, :3], -1, -2)
+    return jacobian, np.concatenate([poses[:, :3, 3] - fk[:, :3, 3], 0.5 * np.stack(
+        [turn_left[:, 2, 1] - turn_left[:, 1, 2], turn_left[:, 0, 2] - turn_left[:, 2, 0],
+         turn_left[:, 1, 0] - turn_left[:, 0, 1]], -1)], -1)
+
+
+def singular_newton(chain: SerialChain, q, poses, steps: int):
+    """
+    Take ``steps`` Newton steps by the Jacobian's pseudo-inverse, for solutions on a singular set.
+
+    There the damping of :func:`polish` outweighs the Jacobian's smallest singular values and
+    the steps stall; the minimum-norm step still converges (linearly, at a double root).
+    """
+    for _ in range(steps):
+        jacobian, error = _pose_error(chain, q, poses)
+        q = q + (np.linalg.pinv(jacobian, rcond=SINGULAR_RCOND) @ error[..., None])[..., 0]
+    return q
+
+
+SINGULAR_RCOND = 1e-13
+"""Singular values below this fraction of the largest are left out of a pseudo-inverse step."""
+
+
 def polish(chain: SerialChain, q, poses, steps: int):
     """Take ``steps`` Newton steps of the tool pose from ``q`` (K, 6) to ``poses`` (K, 4, 4)."""
     for _ in range(steps):
-        fk, jacobian = chain_jacobian(chain, q)
-        turn_left = poses[:, :3, :3] @ np.swapaxes(fk[:, :3, :3], -1, -2)
-        error = np.concatenate([poses[:, :3, 3] - fk[:, :3, 3], 0.5 * np.stack(
-            [turn_left[:, 2, 1] - turn_left[:, 1, 2], turn_left[:, 0, 2] - turn_left[:, 2, 0],
-             turn_left[:, 1, 0] - turn_left[:, 0, 1]], -1)], -1)
+        jacobian, error = _pose_error(chain, q, poses)
         # Levenberg-Marquardt with a damping of the error's size (Yamashita and Fukushima):
         # quadratic convergence, and no long step along a direction a singular set has lost.
         damping = (np.linalg.norm(error, axis=-1)[:, None, None] + 1e-10) * np.eye(6)

@@ -39,7 +39,8 @@ import numpy as np
 from robot_kinematics.core.angles import wrap_to_pi
 from robot_kinematics.core.chain import chain_forward_kinematics, rotations_about, SerialChain
 from robot_kinematics.core.ik6 import IKStatus
-from robot_kinematics.core.ik_parts import meeting_point, normal_to, polish, rotate, targets, turn
+from robot_kinematics.core.ik_parts import meeting_point, normal_to, polish, rotate
+from robot_kinematics.core.ik_parts import singular_newton, targets, turn
 from robot_kinematics.core.subproblems import rotation_between, rotations_to_distance
 from robot_kinematics.core.subproblems import rotations_to_height
 
@@ -79,6 +80,14 @@ FOLD_REACH = 2
 
 NEWTON_STEPS = 8
 """Newton steps of the whole pose from each construction."""
+
+ISLAND_MISS = 1e-2
+"""A least miss of a subproblem (m or m^2) below this is searched for a branch between samples."""
+
+SLOW_GAP = 1e-12
+"""Solutions the damped steps left farther than this from the pose get :data:`SLOW_STEPS`."""
+
+SLOW_STEPS = 12
 
 CANDIDATE_REACH = 1e-6
 """A solution is kept when its Newton steps end this close to the pose (largest entry of the
@@ -128,11 +137,12 @@ def _roots(chain, poses):
     pose_of, branch = (a.ravel() for a in np.meshgrid(np.arange(m), np.arange(4), indexing='ij'))
     angles = np.broadcast_to(np.concatenate([[grid[0] - step], grid, [grid[-1] + step]]),
                              (len(pose_of), SAMPLES + 2))
-    values = _curves(chain, angles, pose_of, branch, centre, goal6)
+    values, missed = _curves(chain, angles, pose_of, branch, centre, goal6)
     found = [_sampled_roots(chain, angles, values, pose_of, branch, centre, goal6),
              _sampled_roots(chain, *_fold_curves(chain, angles, values, pose_of, branch,
                                                  centre, goal6), centre, goal6)]
     brackets, candidates = zip(*found)
+    candidates += (_islands(chain, angles, missed, pose_of, branch, centre, goal6),)
     at_pose, at_branch, low, high, f_low, f_high = map(np.concatenate, zip(*brackets))
     root = _refine(chain, low, high, at_branch, f_low, f_high, centre[at_pose], goal6[at_pose])
     near_pose, near_branch, near_theta4 = map(np.concatenate, zip(*candidates))
@@ -146,6 +156,10 @@ def _roots(chain, poses):
     goals = poses[pose_index]
     q = polish(chain, q, goals, NEWTON_STEPS)
     gap = _gap(chain, q, goals)
+    # On a singular set the damped steps stall: plain Newton steps (pseudo-inverse) for those.
+    slow = (gap > SLOW_GAP) & (gap < CANDIDATE_REACH)
+    q[slow] = singular_newton(chain, q[slow], goals[slow], SLOW_STEPS)
+    gap[slow] = _gap(chain, q[slow], goals[slow])
     # The most exact first, so that of two constructions of one solution that one stays.
     order = np.lexsort((gap, pose_index))
     order = order[gap[order] < CANDIDATE_REACH]
@@ -158,12 +172,12 @@ def _gap(chain, q, poses):
 
 
 def _curves(chain, angles, pose_of, branch, centre, goal6):
-    """``e`` at ``angles`` (K, S) of the curves of ``pose_of`` and ``branch`` (K,)."""
+    """``e`` and the subproblems' miss at ``angles`` (K, S) of curves ``pose_of``, ``branch``."""
     count = angles.shape[1]
     near = np.repeat(pose_of, count)
-    values, _ = _alignment(chain, angles.ravel(), np.repeat(branch, count), centre[near],
-                           goal6[near])
-    return values.reshape(angles.shape)
+    values, _, missed = _alignment(chain, angles.ravel(), np.repeat(branch, count),
+                                   centre[near], goal6[near])
+    return values.reshape(angles.shape), missed.reshape(angles.shape)
 
 
 def _sampled_roots(chain, angles, values, pose_of, branch, centre, goal6):
@@ -207,7 +221,7 @@ def _extrema(chain, low, high, sign, pose_of, branch, centre, goal6):
     golden = (np.sqrt(5.0) - 1.0) / 2.0
 
     def signed(theta):
-        value, _ = _alignment(chain, theta, branch, centre[pose_of], goal6[pose_of])
+        value, _, _ = _alignment(chain, theta, branch, centre[pose_of], goal6[pose_of])
         return np.where(np.isfinite(value), sign * value, np.inf)
 
     for _ in range(GOLDEN_STEPS):
@@ -253,21 +267,47 @@ def _fold_curves(chain, angles, values, pose_of, branch, centre, goal6):
     pose_of, branch = pose_of[curve], branch[curve]
     for _ in range(FOLD_STEPS):
         middle = 0.5 * (inside + outside)
-        there, _ = _alignment(chain, middle, branch, centre[pose_of], goal6[pose_of])
+        there, _, _ = _alignment(chain, middle, branch, centre[pose_of], goal6[pose_of])
         inside, outside = (np.where(np.isfinite(there), middle, inside),
                            np.where(np.isfinite(there), outside, middle))
     spread = np.linspace(0.0, 1.0, FOLD_SAMPLES) ** 2
     far = angles[curve, sample] - (FOLD_REACH - 1) * direction * step
     fold_angles = inside[:, None] + (far - inside)[:, None] * spread
-    return (fold_angles, _curves(chain, fold_angles, pose_of, branch, centre, goal6),
+    return (fold_angles, _curves(chain, fold_angles, pose_of, branch, centre, goal6)[0],
             pose_of, branch)
+
+
+def _islands(chain, angles, missed, pose_of, branch, centre, goal6):
+    """
+    Find branches that exist only between two samples: candidates ``(pose, branch, theta4)``.
+
+    On a singular set (an elbow stretched out) a branch can shrink to a point: where the
+    subproblems' miss is least among its neighbours, the least miss between them (golden
+    section) is a candidate.
+    """
+    padded = np.pad(missed, ((0, 0), (1, 1)), constant_values=np.inf)
+    least = (missed > 0.0) & (missed < ISLAND_MISS) & (missed <= padded[:, :-2]) \
+        & (missed <= padded[:, 2:])
+    least[:, [0, -1]] = False
+    which, at = np.nonzero(least)
+    pose_of, branch = pose_of[which], branch[which]
+    low, high = angles[which, at - 1], angles[which, at + 1]
+    golden = (np.sqrt(5.0) - 1.0) / 2.0
+    for _ in range(GOLDEN_STEPS):
+        left, right = high - golden * (high - low), low + golden * (high - low)
+        misses = [_alignment(chain, x, branch, centre[pose_of], goal6[pose_of])[2]
+                  for x in (left, right)]
+        lower = misses[0] < misses[1]
+        low, high = np.where(lower, low, left), np.where(lower, right, high)
+    return pose_of, branch, 0.5 * (low + high)
 
 
 def _alignment(chain, theta4, branch, centre, goal6):
     """
     Find the alignment error ``e`` (K,) at ``theta4`` (K,) on ``branch`` (K,), theta1..theta4.
 
-    ``e`` is NaN where a subproblem of the branch has no root.
+    ``e`` is NaN where a subproblem of the branch has no root; the third array
+    holds by how much its subproblems missed (0 where both have roots).
     """
     omega, points, _ = chain.screw_axes
     shoulder = meeting_point(omega, points, 0, 1)
@@ -288,7 +328,8 @@ def _alignment(chain, theta4, branch, centre, goal6):
     for j in (3, 2, 1, 0):
         moved5 = turn(omega[j], angles[:, j], moved5)
     error = np.einsum('ki,ki->k', moved5, goal6) - omega[4] @ omega[5]
-    return np.where((missed3 > 0.0) | (missed2 > 0.0), np.nan, error), angles
+    missed = np.maximum(missed3, missed2)
+    return np.where(missed > 0.0, np.nan, error), angles, missed
 
 
 def _refine(chain, low, high, branch, f_low, f_high, centre, goal6):
@@ -298,7 +339,7 @@ def _refine(chain, low, high, branch, f_low, f_high, centre, goal6):
         middle = np.where(width != 0.0, high - f_high * (high - low) / np.where(
             width != 0.0, width, 1.0), 0.5 * (low + high))
         middle = np.clip(middle, np.minimum(low, high), np.maximum(low, high))
-        f_middle, _ = _alignment(chain, middle, branch, centre, goal6)
+        f_middle, _, _ = _alignment(chain, middle, branch, centre, goal6)
         f_middle = np.nan_to_num(f_middle)
         same = np.sign(f_middle) == np.sign(f_high)
         # Illinois: halve the kept end's value when the same end is kept twice.
@@ -314,7 +355,7 @@ def _joints(chain, theta4, branch, centre, poses):
     """All six angles (K, 6) of the roots ``theta4`` (K,) on ``branch`` (K,)."""
     omega, _, home = chain.screw_axes
     goal6 = poses[:, :3, :3] @ (home[:3, :3].T @ omega[5])
-    _, angles = _alignment(chain, theta4, branch, centre, goal6)
+    _, angles, _ = _alignment(chain, theta4, branch, centre, goal6)
     first_four = np.eye(3)
     for j in range(4):
         first_four = first_four @ rotations_about(omega[j], angles[:, j])

@@ -22,7 +22,12 @@ Wen's IK-Geo (2024) and Ostermeier, Külz and Althoff's EAIK (2025) decompose
 import numpy as np
 
 DEGENERATE = 1e-12
-"""Below this size (squared) a vector's part normal to an axis counts as zero."""
+"""Below this size (squared) a vector's part normal to an axis counts as zero: the angle is
+flagged free."""
+
+LOST = 1e-14
+"""Below this, relative to ``|h| |p|`` (its largest value), subproblem 4's amplitude is
+rounding: the angle is taken as 0."""
 
 
 def _dot(a, b):
@@ -73,11 +78,14 @@ def rotations_to_height(h, k, p, d, sine=None):
     c = d - _dot(h, k) * _dot(k, p)
     amplitude = np.hypot(a, b)
     free = amplitude * amplitude < DEGENERATE
-    ratio = np.where(free, 0.0, c / np.where(free, 1.0, amplitude))
-    missed = np.where(free, np.abs(c), np.maximum(np.abs(c) - amplitude, 0.0))
+    # Near a free angle the roots are still defined (a shoulder 1e-7 m off its singular set):
+    # only an amplitude lost in rounding leaves them to the 0 of a free angle.
+    lost = amplitude <= LOST * np.sqrt(_dot(h, h) * _dot(p, p))
+    ratio = np.where(lost, 0.0, c / np.where(lost, 1.0, amplitude))
+    missed = np.where(lost, np.abs(c), np.maximum(np.abs(c) - amplitude, 0.0))
     offset = (np.arccos(np.clip(ratio, -1.0, 1.0)) if sine is None
-              else np.arctan2(sine, np.where(free, 1.0, c)))
-    centre = np.where(free, 0.0, np.arctan2(b, a))
+              else np.arctan2(sine, np.where(lost, 1.0, c)))
+    centre = np.where(lost, 0.0, np.arctan2(b, a))
     double = ~free & (np.abs(np.abs(ratio) - 1.0) < np.sqrt(DEGENERATE))
     return centre + offset, centre - offset, missed, free, double
 
