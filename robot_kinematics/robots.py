@@ -53,9 +53,14 @@ ROBOTS = {robot.name: robot for robot in (
             a=(0.0, -0.425, -0.3922, 0.0, 0.0, 0.0),
             alpha=(HALF_PI, 0.0, 0.0, HALF_PI, -HALF_PI, 0.0),
             lower=(-2 * math.pi,) * 6, upper=(2 * math.pi,) * 6,
+            inertials=tuple((mass, centre, (0.0, 0.0, 0.0)) for mass, centre in zip(
+                (3.761, 8.058, 2.846, 1.37, 1.3, 0.365),
+                ((0.0, -0.02561, 0.00193), (0.2125, 0.0, 0.11336), (0.15, 0.0, 0.0265),
+                 (0.0, -0.0018, 0.01634), (0.0, 0.0018, 0.01634), (0.0, 0.0, -0.001159)))),
             source='Universal Robots, "DH parameters for calculations of kinematics and '
-                   'dynamics" (UR5e); joint ranges +-360 deg from the UR5e technical '
-                   'specifications'),
+                   'dynamics" (UR5e): the table, the link masses and centres of mass (DH '
+                   'frames; UR publishes no inertia tensors, so the links are point masses '
+                   'there); joint ranges +-360 deg from the UR5e technical specifications'),
     DHRobot('puma560', d=(0.0, 0.0, 0.15005, 0.4318, 0.0, 0.0),
             a=(0.0, 0.4318, 0.0203, 0.0, 0.0, 0.0),
             alpha=(HALF_PI, 0.0, -HALF_PI, HALF_PI, -HALF_PI, 0.0),

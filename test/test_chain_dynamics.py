@@ -9,6 +9,7 @@ fixed link beyond the tip), so that no term can vanish by symmetry.
 """
 
 import pathlib
+import re
 
 import numpy as np
 import pinocchio
@@ -26,7 +27,8 @@ STATES = 1000
 def with_inertials(name: str, seed: int) -> str:
     """Write the arm's URDF with a random inertial on every link and a payload beyond tool0."""
     rng = np.random.default_rng(seed)
-    text = (ROOT / 'urdf' / 'robots' / f'{name}.urdf').read_text()
+    text = re.sub(r'\s*<inertial>.*?</inertial>', '',
+                  (ROOT / 'urdf' / 'robots' / f'{name}.urdf').read_text(), flags=re.S)
 
     def inertial():
         root = rng.normal(size=(3, 3))
@@ -61,14 +63,15 @@ def test_the_three_link_arm_through_its_urdf_is_the_papers_closed_form(rng):
                                    atol=1e-12, err_msg=name)
 
 
-@pytest.mark.parametrize('name, seed', [('ur5e', 1), ('puma560', 2), ('puma560', None)])
+@pytest.mark.parametrize('name, seed', [('ur5e', 1), ('puma560', 2), ('puma560', None),
+                                        ('ur5e', None)])
 def test_every_term_equals_pinocchios_split(name, seed, rng):
     """Seeded inertials and rotors, or (seed None) the shipped URDF's published ones."""
     if seed is None:
         text = (ROOT / 'urdf' / 'robots' / f'{name}.urdf').read_text()
         model = chain_inertia_from_urdf(text)
         rotors = np.array(model.rotor_inertias)
-        assert model.masses[1] == 17.4 and rotors[1] == pytest.approx(200e-6 * 107.815 ** 2)
+        assert sum(model.masses) == pytest.approx({'puma560': 23.45, 'ur5e': 17.7}[name])
     else:
         text = with_inertials(name, seed)
         model = chain_inertia_from_urdf(text, tip='payload')
@@ -106,10 +109,12 @@ def test_every_term_equals_pinocchios_split(name, seed, rng):
 
 
 PUMA_560 = ROOT / 'urdf' / 'robots' / 'puma560.urdf'
+UR5E = ROOT / 'urdf' / 'robots' / 'ur5e.urdf'
 
 
-@pytest.mark.parametrize('text', [with_inertials('ur5e', 3), PUMA_560.read_text()],
-                         ids=['ur5e seeded', 'puma560 published'])
+@pytest.mark.parametrize('text', [with_inertials('ur5e', 3), PUMA_560.read_text(),
+                                  UR5E.read_text()],
+                         ids=['ur5e seeded', 'puma560 published', 'ur5e published'])
 def test_power_balances_the_rate_of_kinetic_energy_along_a_smooth_move(text):
     """d/dt (qd^T (M + J) qd / 2) = qd . (tau - g), by central differences of a sine move."""
     model = chain_inertia_from_urdf(text)

@@ -20,6 +20,18 @@
       </geometry>
       <material name="link_grey" />
     </visual>
+    <visual>
+      <origin xyz="0.0 -0.0019300000000000016 0.13689" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.04" />
+      </geometry>
+      <material name="link_grey" />
+    </visual>
+    <inertial>
+      <origin xyz="0.0 -0.0019300000000000016 0.13689" rpy="1.5707963267948966 0.0 0.0" />
+      <mass value="3.761" />
+      <inertia ixx="0.0" ixy="0.0" ixz="0.0" iyy="0.0" iyz="0.0" izz="0.0" />
+    </inertial>
   </link>
   <link name="link_2">
     <visual>
@@ -29,6 +41,18 @@
       </geometry>
       <material name="link_grey" />
     </visual>
+    <visual>
+      <origin xyz="-0.2125 0.0 0.11336" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.04" />
+      </geometry>
+      <material name="link_grey" />
+    </visual>
+    <inertial>
+      <origin xyz="-0.2125 0.0 0.11336" rpy="0.0 0.0 0.0" />
+      <mass value="8.058" />
+      <inertia ixx="0.0" ixy="0.0" ixz="0.0" iyy="0.0" iyz="0.0" izz="0.0" />
+    </inertial>
   </link>
   <link name="link_3">
     <visual>
@@ -38,6 +62,18 @@
       </geometry>
       <material name="link_grey" />
     </visual>
+    <visual>
+      <origin xyz="-0.2422 0.0 0.0265" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.04" />
+      </geometry>
+      <material name="link_grey" />
+    </visual>
+    <inertial>
+      <origin xyz="-0.2422 0.0 0.0265" rpy="0.0 0.0 0.0" />
+      <mass value="2.846" />
+      <inertia ixx="0.0" ixy="0.0" ixz="0.0" iyy="0.0" iyz="0.0" izz="0.0" />
+    </inertial>
   </link>
   <link name="link_4">
     <visual>
@@ -47,6 +83,18 @@
       </geometry>
       <material name="link_grey" />
     </visual>
+    <visual>
+      <origin xyz="0.0 -0.01634 0.1315" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.04" />
+      </geometry>
+      <material name="link_grey" />
+    </visual>
+    <inertial>
+      <origin xyz="0.0 -0.01634 0.1315" rpy="1.5707963267948966 0.0 0.0" />
+      <mass value="1.37" />
+      <inertia ixx="0.0" ixy="0.0" ixz="0.0" iyy="0.0" iyz="0.0" izz="0.0" />
+    </inertial>
   </link>
   <link name="link_5">
     <visual>
@@ -56,6 +104,18 @@
       </geometry>
       <material name="link_grey" />
     </visual>
+    <visual>
+      <origin xyz="0.0 0.01634 0.0979" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.04" />
+      </geometry>
+      <material name="link_grey" />
+    </visual>
+    <inertial>
+      <origin xyz="0.0 0.01634 0.0979" rpy="-1.5707963267948966 0.0 0.0" />
+      <mass value="1.3" />
+      <inertia ixx="0.0" ixy="0.0" ixz="0.0" iyy="0.0" iyz="0.0" izz="0.0" />
+    </inertial>
   </link>
   <link name="link_6">
     <visual>
@@ -65,6 +125,18 @@
       </geometry>
       <material name="link_grey" />
     </visual>
+    <visual>
+      <origin xyz="0.0 0.0 0.098441" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.04" />
+      </geometry>
+      <material name="link_grey" />
+    </visual>
+    <inertial>
+      <origin xyz="0.0 0.0 0.098441" rpy="0.0 0.0 0.0" />
+      <mass value="0.365" />
+      <inertia ixx="0.0" ixy="0.0" ixz="0.0" iyy="0.0" iyz="0.0" izz="0.0" />
+    </inertial>
   </link>
   <link name="tool0" />
   <joint name="joint_1" type="revolute">
