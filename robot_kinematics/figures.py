@@ -56,6 +56,12 @@ ZERO_TORQUE = 1e-12
 """Largest |torque| of a term drawn as zero all along, N m."""
 
 PROFILE = 'quintic'
+
+UR5E_PERIOD = 0.01
+"""Sample period of the UR5e line at the first speed, s; halved at twice the speed."""
+
+UR5E_JOINTS = 3
+"""Joints of the UR5e drawn (its wrist's torques are small beside these)."""
 ELBOW = 'up'
 
 
@@ -80,12 +86,13 @@ def rate_figure(move, joint: int, speed: float) -> Figure:
     return figure
 
 
-def torque_figure(move, terms, joint: int, speed: float, y_range=None) -> Figure:
+def torque_figure(move, terms, joint: int, speed: float, y_range=None, arm: str = '') -> Figure:
     """
     Plot each torque term of joint ``joint`` (0-based) and their total against time.
 
     A term that is zero all along is drawn at zero and says so in its legend
-    entry; ``y_range`` (N m) gives figures of one joint at several speeds one scale.
+    entry; ``y_range`` (N m) gives figures of one joint at several speeds one scale;
+    ``arm`` names the arm in the title (the paper's when empty).
     """
     figure = Figure(figsize=(8.0, 5.0), layout='constrained')
     axes = figure.subplots()
@@ -104,8 +111,25 @@ def torque_figure(move, terms, joint: int, speed: float, y_range=None) -> Figure
     if y_range is not None:
         axes.set_ylim(*y_range)
         scale = ' (one scale at every speed)'
-    axes.set_title(_title(f'Joint {joint + 1} torque terms{scale}', speed))
+    axes.set_title(_title(f'{arm} joint {joint + 1} torque terms{scale}' if arm
+                          else f'Joint {joint + 1} torque terms{scale}', speed))
     return figure
+
+
+def ur5e_line():
+    """Sample the README's UR5e line at each speed (1.0 m/s at half the period): moves, terms."""
+    from robot_kinematics.core.chain_dynamics import chain_torque_terms
+    from robot_kinematics.core.pose_line import pose_line
+    from robot_kinematics.core.rotations import pose_matrices
+    from robot_kinematics.core.urdf_chain import chain_inertia_from_urdf
+    from robot_kinematics.robots import ROBOTS, UR5E_LINE
+    model = chain_inertia_from_urdf(ROBOTS['ur5e'].urdf())
+    end = pose_matrices(UR5E_LINE['end_position'], UR5E_LINE['end_quaternion'])
+    moves = {speed: pose_line(model.chain, UR5E_LINE['start_joints'], end, speed,
+                              UR5E_PERIOD * paper.PEAK_SPEEDS[0] / speed, PROFILE)
+             for speed in paper.PEAK_SPEEDS}
+    return moves, {speed: chain_torque_terms(model, move.q, move.qd, move.qdd)
+                   for speed, move in moves.items()}
 
 
 def torque_ranges(breakdowns) -> list[tuple[float, float]]:
@@ -217,6 +241,12 @@ def build_all(arm: ThreeLinkArm = ThreeLinkArm(), six_link: SixLinkArm = SixLink
             figures[name] = torque_figure(move, terms, joint, speed, y_ranges[joint])
         if speed == paper.PEAK_SPEEDS[0]:
             figures['tool_path.png'] = path_figure(move, arm, speed)
+    ur_moves, ur_terms = ur5e_line()
+    ur_ranges = torque_ranges(ur_terms.values())
+    for speed, move in ur_moves.items():
+        for joint in range(UR5E_JOINTS):
+            figures[f'ur5e_joint{joint + 1}_torques_{speed:.1f}mps.png'] = torque_figure(
+                move, ur_terms[speed], joint, speed, ur_ranges[joint], arm='UR5e')
     figures['table1_solutions.png'] = table1_figure(six_link)
     figures['fastest_move_torques.png'] = speed_limit_figure(arm)
     return figures

@@ -101,3 +101,8 @@ ROBOTS = {robot.name: robot for robot in (
                    'no two pairs of its wrist axes meet in one point, so no closed form'),
 )}
 """The published arms, by name."""
+
+UR5E_LINE = {'start_joints': (0.3, -1.2, 1.4, -0.6, 1.1, 0.4),
+             'end_position': (-0.5333, -0.5146, 0.4118),
+             'end_quaternion': (0.5399, -0.2082, -0.2914, 0.7618)}
+"""The README's UR5e line: the start configuration (rad) and the end pose (m; x y z w)."""

@@ -35,7 +35,7 @@ def moves():
 
 def test_every_figure_is_written_as_a_non_empty_png(tmp_path):
     written = figures.write_all(tmp_path / 'out')
-    assert len(written) == 15
+    assert len(written) == 21
     for path in written:
         data = path.read_bytes()
         assert data.startswith(PNG_SIGNATURE) and len(data) > 10_000, path.name
@@ -159,3 +159,28 @@ def test_each_arm_pose_on_the_tool_path_has_its_own_colour_and_time(drawn):
     arms = axes.lines[1:]
     assert len({tuple(line.get_color()) for line in arms}) == figures.INSTANTS
     assert all(line.get_label().startswith('arm at t = ') for line in arms)
+
+
+def test_the_ur5e_line_figures_are_its_breakdown_and_quadruple_at_twice_the_speed(drawn):
+    """Issue 17.7: the README's UR5e line, per joint; the samples are the same path points."""
+    slow, fast = (drawn[f'ur5e_joint2_torques_{speed:.1f}mps.png'].axes[0]
+                  for speed in paper.PEAK_SPEEDS)
+    curves = [{line.get_label().split(' (')[0]: np.asarray(line.get_ydata()) for line in
+               axes.lines} for axes in (slow, fast)]
+    for term in ('effective inertia', 'coupling inertia', 'centripetal', 'coriolis'):
+        np.testing.assert_allclose(curves[1][term], 4.0 * curves[0][term], rtol=0,
+                                   atol=1e-9 * np.abs(curves[1][term]).max(), err_msg=term)
+    np.testing.assert_allclose(curves[1]['gravity'], curves[0]['gravity'], rtol=0, atol=1e-12)
+    assert slow.get_ylim() == fast.get_ylim() and 'UR5e joint 2' in slow.get_title()
+    # The gravity curve is the UR5e's gravity torque along the line (Pinocchio).
+    import pinocchio
+    from robot_kinematics.robots import ROBOTS
+    from test_urdf import configuration
+    model = pinocchio.buildModelFromXML(ROBOTS['ur5e'].urdf())
+    model.gravity.linear = np.array([0.0, 0.0, -9.80665])  # standard gravity, as the core's
+    data = model.createData()
+    moves, _ = figures.ur5e_line()
+    q = moves[paper.PEAK_SPEEDS[0]].q
+    expected = [pinocchio.computeGeneralizedGravity(model, data, configuration(model, x))[1]
+                for x in q]
+    np.testing.assert_allclose(curves[0]['gravity'], expected, rtol=0, atol=1e-9)
