@@ -196,3 +196,55 @@ def test_a_six_joint_arm_gets_the_cartesian_line_of_its_parameters(launch, clien
     angles = np.arccos(np.clip((np.trace(turned, axis1=1, axis2=2) - 1.0) / 2.0, -1.0, 1.0))
     np.testing.assert_allclose(angles, angles[-1] * along, rtol=0, atol=1e-8)
     assert node.poll() is None
+
+
+def test_the_readmes_ur5e_line_through_both_nodes_quadruples_at_twice_the_speed(
+        launch, client_node):
+    """Issue 17.7: trajectory_node's UR5e line broken down by dynamics_node, 0.5 and 1.0 m/s."""
+    from robot_kinematics.core.chain_dynamics import chain_torque_terms
+    from robot_kinematics.core.pose_line import pose_line
+    from robot_kinematics.core.rotations import pose_matrices
+    from robot_kinematics.core.urdf_chain import chain_inertia_from_urdf
+    from robot_kinematics.robots import ROBOTS, UR5E_LINE
+    text = ROBOTS['ur5e'].urdf()
+    model = chain_inertia_from_urdf(text)
+    end = pose_matrices(UR5E_LINE['end_position'], UR5E_LINE['end_quaternion'])
+    lines = launch('trajectory_node', '-r', '__node:=readme_line', '-r', '__ns:=/readme',
+                   alias='readme_line')
+    dynamics = launch('dynamics_node', '-r', '__node:=readme_dynamics', '-r', '__ns:=/readme',
+                      '-p', 'playback_rate:=0.0', alias='readme_dynamics')
+    profiles = []
+    peaks = {}
+    with endpoints(client_node, client_node.create_subscription(
+            JointTorqueProfile, '/readme/joint_torque_profile', profiles.append, LATCHED),
+            client_node.create_publisher(String, '/readme/robot_description', LATCHED)) as (
+            _, publisher):
+        publisher.publish(String(data=text))
+        for process in (lines, dynamics):
+            ros_client.wait_until(client_node, lambda: 'a chain of 6 joints' in
+                                  process.log_path.read_text(), TIMEOUT, 'the UR5e taken')
+        for speed, period in ((0.5, 0.01), (1.0, 0.005)):
+            results = ros_client.set_parameters_atomically(client_node, '/readme/readme_line', {
+                'start_joints': list(UR5E_LINE['start_joints']),
+                'end': list(UR5E_LINE['end_position']),
+                'end_quaternion': list(UR5E_LINE['end_quaternion']), 'peak_speed': speed,
+                'period': period}, TIMEOUT)
+            assert results.successful, results.reason
+            line = pose_line(model.chain, UR5E_LINE['start_joints'], end, speed, period)
+            expected = chain_torque_terms(model, line.q, line.qd, line.qdd)
+
+            def matches(profile, expected=expected, count=len(line.time)):
+                return (list(profile.joint_names) == NAMES and len(profile.time_from_start)
+                        == count and np.allclose(profile_terms(profile)['total'],
+                                                 expected.total, rtol=0, atol=1e-9))
+            profile = newest(client_node, profiles, matches, f'the profile at {speed} m/s')
+            terms = profile_terms(profile)
+            for name in ('effective_inertia', 'coriolis', 'gravity'):
+                np.testing.assert_allclose(terms[name], getattr(expected, name), rtol=0,
+                                           atol=1e-9, err_msg=name)
+            peaks[speed] = {name: np.abs(values).max(axis=0) for name, values in terms.items()}
+    for name in ('effective_inertia', 'coupling_inertia', 'centripetal', 'coriolis'):
+        np.testing.assert_allclose(peaks[1.0][name][:3], 4.0 * peaks[0.5][name][:3], rtol=1e-9,
+                                   err_msg=name)
+    np.testing.assert_allclose(peaks[1.0]['gravity'], peaks[0.5]['gravity'], rtol=1e-12)
+    assert lines.poll() is None and dynamics.poll() is None
