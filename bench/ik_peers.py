@@ -1,16 +1,19 @@
 # Copyright 2026 The robot_kinematics authors
 # SPDX-License-Identifier: Apache-2.0
 """
-The general IK beside EAIK (Ostermeier, Külz, Althoff, RA-L 2025) on every closed-form test arm.
+The general IK beside EAIK (Ostermeier, Külz, Althoff, RA-L 2025) and the Toolbox's ikine_LM.
 
-For each arm (the paper's through its URDF, UR5e, Puma 560, ABB IRB 120): EAIK's
+For each arm (the paper's through its URDF, UR5e, Puma 560, ABB IRB 120, and the
+JACO2, of which EAIK finds no decomposition: ours alone there): EAIK's
 ``HPRobot`` is built from the chain's axes at q = 0 (its convention: the tip's
 rotation at zero is the identity, so poses are given to it times the home
 rotation's inverse), every solution it returns is checked with this package's
 forward kinematics, and then printed: the solutions per pose that reproduce it
 (to 1e-9) for random poses and for poses on the straight-wrist set (theta5 = 0
 or pi) and within 1e-7 rad of it, the poses with none, and the time of one pose
-and of a batch, one thread, ratios in the same run.
+and of a batch, one thread, ratios in the same run. Then the Robotics Toolbox's
+``ikine_LM`` (one solution from q = 0) on its DH model of the arm, checked equal to
+the URDF chain's forward kinematics first, one pose and a loop over poses.
 """
 
 import statistics
