@@ -34,7 +34,7 @@ from robot_kinematics.core.dynamics import TERM_NAMES
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.state_estimator import MAX_WINDOW, StateEstimator
 from robot_kinematics.core.validation import preview, shorten
-from robot_kinematics.ros import conversions, description, parameters, runner
+from robot_kinematics.ros import conversions, description, parameters, playback, runner
 from robot_kinematics.ros.live import LiveBreakdown
 from robot_kinematics.ros.parameters import Spec
 from robot_kinematics.ros.qos import LATCHED, QUIET, QUIET_SUBSCRIPTION, STREAM, VOLATILE
@@ -67,16 +67,6 @@ PARAMETERS = {
                                           'playback_rate, and any wait for a future start), s',
                                   0.001, 1e7),
 }
-
-BURST = 1000
-"""Points published per timer tick when ``playback_rate`` is 0."""
-
-TICK_NS = (1_000_000, 100_000_000)
-"""Shortest and longest wait between playback ticks, ns."""
-
-LARGE = 10_000
-"""Points from which a trajectory's memory is handed back to the operating system once it
-is gone (:func:`~robot_kinematics.ros.runner.release_memory`)."""
 
 LARGE_BYTES = 1_000_000
 """Serialized size from which a received trajectory's memory is handed back likewise."""
@@ -114,7 +104,7 @@ class DynamicsNode(Node):
             for name in TERM_NAMES}
         self._playback = None
         self._last_move = None
-        self._timer = self.create_timer(TICK_NS[0] * 1e-9, self._play)
+        self._timer = self.create_timer(playback.TICK_NS[0] * 1e-9, self._play)
         self._timer.cancel()
         # Runs after the callback that held a large message has let it go.
         self._release_timer = self.create_timer(0.0, self._release, clock=Clock(
@@ -202,35 +192,23 @@ class DynamicsNode(Node):
         ``again`` marks a looped replay, which is not logged each time.
         """
         model = self._model
-        arm, rate = model['arm'], model['playback_rate']
-        time, start = move['time'], move['start']
-        now = self.get_clock().now().nanoseconds
-        # Paced playback starts at the trajectory's start, or now if that has passed, so that
-        # in real time a point is never published before its stamp. Checked in floats before
-        # any conversion to integer nanoseconds, which could overflow.
-        if rate > 0.0:
-            ends_in = max(start - now, 0) / conversions.NANOSECONDS + float(time[-1]) / rate
-            if not ends_in <= model['max_playback_duration']:
-                raise ValueError(f'its playback would end {ends_in:g} s from now, later than '
-                                 f'max_playback_duration ({model["max_playback_duration"]:g} s)')
-        stamps = start + np.round(time * conversions.NANOSECONDS).astype(np.int64)
-        due = None if rate == 0.0 else max(start, now) + np.round(
-            time / rate * conversions.NANOSECONDS).astype(np.int64)
+        arm, time = model['arm'], move['time']
+        stamps, due = playback.schedule(time, move['start'], self.get_clock().now().nanoseconds,
+                                        model['playback_rate'], model['max_playback_duration'])
         with np.errstate(all='ignore'):  # overflow is reported below, not as a warning
             terms = torque_terms(arm, move['q'], move['qd'], move['qdd'])
         if not np.isfinite(terms.total).all():
             raise ValueError('its torques overflow (velocities or accelerations too large)')
         names = list(arm.joint_names)
         self._profile_publisher.publish(conversions.torque_profile_message(
-            start, move['frame_id'], names, time, terms))
+            move['start'], move['frame_id'], names, time, terms))
         self._last_move = move
-        self._playback = {'frame_id': move['frame_id'], 'names': names,
-                          'rows': conversions.torque_rows(terms),
-                          'positions': move['q'].tolist(), 'velocities': move['qd'].tolist(),
-                          'stamps': stamps, 'due': due, 'next': 0, 'again': again}
+        self._playback = playback.Playback(
+            move['frame_id'], names, conversions.torque_rows(terms), move['q'].tolist(),
+            move['qd'].tolist(), stamps, due, again)
         if not again:
             self.get_logger().info(f'publishing the torques of a {len(time)}-point trajectory')
-        self._timer.timer_period_ns = TICK_NS[0]
+        self._timer.timer_period_ns = playback.TICK_NS[0]
         self._timer.reset()
         self._play()  # what is due already goes out now, even while a simulated clock stands
 
@@ -245,62 +223,56 @@ class DynamicsNode(Node):
 
     def _advance(self) -> None:
         """Publish every point that is due, then re-time the timer for the next one."""
-        playback = self._playback
-        if playback is None:
+        stream = self._playback
+        if stream is None:
             self._timer.cancel()
             return
-        count, due = len(playback['stamps']), playback['due']
-        now = self.get_clock().now().nanoseconds
-        if due is None:
-            end = min(playback['next'] + BURST, count)
-        else:
-            end = int(np.searchsorted(due, now, side='right'))
-        self._publish(playback, end)
-        if playback['next'] >= count:
+        self._publish(stream, stream.due(self.get_clock().now().nanoseconds))
+        if stream.finished:
             self._timer.cancel()
             self._playback = None  # release the arrays
-            if count >= LARGE:
+            if stream.large:
                 self._release_timer.reset()
-            if not playback['again']:
-                self.get_logger().info(f'played back the torques of a {count}-point trajectory')
+            if not stream.again:
+                self.get_logger().info(f'played back the torques of a {len(stream.stamps)}-'
+                                       f'point trajectory')
             if (self._model['loop_playback'] and self._model['playback_rate'] > 0.0
                     and self._last_move is not None):
                 now = self.get_clock().now().nanoseconds
                 self._guarded(lambda move: self._breakdown(move, again=True),
                               {**self._last_move, 'start': now})
-        elif due is not None:
-            wait = int(due[playback['next']]) - now
-            self._timer.timer_period_ns = min(max(wait, TICK_NS[0]), TICK_NS[1])
+        else:
+            self._timer.timer_period_ns = stream.wait(self.get_clock().now().nanoseconds)
 
     def _release(self) -> None:
         self._release_timer.cancel()
         runner.release_memory()
 
-    def _publish(self, playback: dict, end: int) -> None:
+    def _publish(self, stream: playback.Playback, due: range) -> None:
         watched = {name: publisher for name, publisher in self._term_publishers.items()
                    if publisher.get_subscription_count()}
         # The node's own live subscription to joint_states is always one of the matches.
         states = (self._model['playback_joint_states']
                   and self._state_publisher.get_subscription_count() > 1)
-        names = playback['names']
-        message = JointTorques(header=Header(frame_id=playback['frame_id']), joint_names=names)
+        names = stream.names
+        message = JointTorques(header=Header(frame_id=stream.frame_id), joint_names=names)
         state = JointState(header=message.header, name=names)  # one header: one stamp
-        for k in range(playback['next'], end):
+        for k in due:
             if not self.context.ok():
                 return
-            stamp = int(playback['stamps'][k])
-            conversions.refill_torque_message(message, stamp, playback['rows'], k)
+            stamp = int(stream.stamps[k])
+            conversions.refill_torque_message(message, stamp, stream.rows, k)
             self._torque_publisher.publish(message)
             if states:
                 self._live.published(stamp)
-                state.position = array('d', playback['positions'][k])
-                state.velocity = array('d', playback['velocities'][k])
+                state.position = array('d', stream.positions[k])
+                state.velocity = array('d', stream.velocities[k])
                 state.effort = message.total
                 self._state_publisher.publish(state)
             for name, publisher in watched.items():
                 publisher.publish(conversions.joint_state(message.header, names,
                                                           efforts=getattr(message, name)))
-            playback['next'] = k + 1
+            stream.sent = k + 1
 
 
 def main(args=None) -> int:
