@@ -46,13 +46,13 @@ OWN_STAMPS = 4096
 class LiveBreakdown:
     """Subscribes to ``joint_states`` on ``node`` and publishes each state's breakdown."""
 
-    def __init__(self, node, model: dict):
+    def __init__(self, node, settings):
         self._node = node
         self._orders = {}
         self._own_order, self._own = deque(), set()
         self._said_estimated = False
         self._warned = {}
-        self.configure(model)
+        self.configure(settings)
         self._torque_publisher = node.create_publisher(JointTorques, 'live/joint_torques', STREAM,
                                                        event_callbacks=QUIET)
         self._gravity_publisher = node.create_publisher(JointState, 'live/gravity_torques',
@@ -60,10 +60,10 @@ class LiveBreakdown:
         node.create_subscription(JointState, 'joint_states', self._on_state, STATES,
                                  event_callbacks=QUIET_SUBSCRIPTION)
 
-    def configure(self, model: dict) -> None:
-        """Take a new model (arm, window, gap, limits); the filter starts afresh."""
-        self._model = model
-        self._estimator = StateEstimator(model['state_window'], model['max_state_gap'])
+    def configure(self, settings) -> None:
+        """Take new ``dynamics_node.Settings`` (arm, window, gap, limits); the filter restarts."""
+        self._settings = settings
+        self._estimator = StateEstimator(settings.state_window, settings.max_state_gap)
         self._orders.clear()
 
     def published(self, stamp_ns: int) -> None:
@@ -92,19 +92,19 @@ class LiveBreakdown:
         stamp = conversions.nanoseconds(state.header.stamp)
         if stamp in self._own:
             return
-        model = self._model
-        arm = model['arm']
-        if len(state.header.frame_id) > model['max_name_length']:
+        settings = self._settings
+        arm = settings.arm
+        if len(state.header.frame_id) > settings.max_name_length:
             self._estimator.reset()
             self._warn('frame', f'a state whose frame_id has {len(state.header.frame_id)} '
                                 f'characters, more than max_name_length '
-                                f'({model["max_name_length"]}): filter reset')
+                                f'({settings.max_name_length}): filter reset')
             return
         try:
             if stamp <= 0:
                 raise ValueError('a state needs a header.stamp > 0')
-            q, qd = conversions.state_arrays(state, arm.joint_names, model['max_state_joints'],
-                                             model['max_name_length'], self._orders)
+            q, qd = conversions.state_arrays(state, arm.joint_names, settings.max_state_joints,
+                                             settings.max_name_length, self._orders)
         except ValueError as error:
             self._estimator.reset()
             self._warn('input', f'{error}: filter reset')

@@ -24,6 +24,7 @@ carries its joints. A new arm recomputes the last trajectory. It also turns each
 
 from array import array
 from collections import deque
+from dataclasses import dataclass
 
 import numpy as np
 from rclpy.clock import Clock, ClockType
@@ -72,16 +73,32 @@ LARGE_BYTES = 1_000_000
 """Serialized size from which a received trajectory's memory is handed back likewise."""
 
 
-def build_model(values: dict, arm: ThreeLinkArm | ChainInertia) -> dict:
-    """Pair the described arm with the playback limits of a full parameter set; ValueError."""
+@dataclass(frozen=True)
+class Settings:
+    """The described arm and the node's playback and input limits (see :data:`PARAMETERS`)."""
+
+    arm: ThreeLinkArm | ChainInertia
+    playback_rate: float
+    loop_playback: bool
+    max_points: int
+    max_name_length: int
+    max_playback_duration: float
+    playback_joint_states: bool
+    state_window: int
+    max_state_gap: float
+    max_state_joints: int
+
+
+def build_settings(values: dict, arm: ThreeLinkArm | ChainInertia) -> Settings:
+    """Pair the described arm with a full parameter set; ValueError for a set it refuses."""
     if 0.0 < values['playback_rate'] < SLOWEST_RATE:
         raise ValueError(f'playback_rate must be 0 (every point at once) or at least '
                          f'{SLOWEST_RATE}, got {values["playback_rate"]:g}')
     StateEstimator(values['state_window'], values['max_state_gap'])  # raises what it refuses
-    return {'arm': arm, **{name: values[name] for name in (
+    return Settings(arm, **{name: values[name] for name in (
         'playback_rate', 'loop_playback', 'max_points', 'max_name_length',
         'max_playback_duration', 'playback_joint_states', 'state_window', 'max_state_gap',
-        'max_state_joints')}}
+        'max_state_joints')})
 
 
 class DynamicsNode(Node):
@@ -89,10 +106,10 @@ class DynamicsNode(Node):
 
     def __init__(self, **kwargs):
         super().__init__('dynamics_node', **kwargs)
-        self._model = {'arm': PAPER}  # the described arm, until robot_description brings one
-        self._model = parameters.manage(self, PARAMETERS,
-                                        lambda values: build_model(values, self._model['arm']),
-                                        self._use)
+        self._arm = PAPER  # until robot_description brings one
+        self._settings = parameters.manage(self, PARAMETERS,
+                                           lambda values: build_settings(values, self._arm),
+                                           self._use)
         self._state_publisher = self.create_publisher(JointState, 'joint_states', STREAM,
                                                       event_callbacks=QUIET)
         self._torque_publisher = self.create_publisher(JointTorques, 'joint_torques', STREAM,
@@ -119,21 +136,22 @@ class DynamicsNode(Node):
                                      runner.with_message_info(self._on_trajectory), qos,
                                      event_callbacks=events, raw=True)
             for qos, events in ((LATCHED, QUIET_SUBSCRIPTION), (VOLATILE, QUIET_SUBSCRIPTION))]
-        self._live = LiveBreakdown(self, self._model)
+        self._live = LiveBreakdown(self, self._settings)
         description.follow(self, self._use_arm, read=description.dynamics_model,
                            describe=description.describe_model)
         runner.watch_namesakes(self)
 
-    def _use(self, model: dict) -> None:
-        self._model = model
-        self._live.configure(model)
-        self.get_logger().info(f'dynamics parameters updated: {model}')
+    def _use(self, settings: Settings) -> None:
+        self._settings = settings
+        self._live.configure(settings)
+        self.get_logger().info(f'dynamics parameters updated: {settings}')
 
     def _use_arm(self, arm: ThreeLinkArm | ChainInertia) -> None:
         """Take a new described arm and recompute the last trajectory's torques with it."""
-        renamed = arm.joint_names != self._model['arm'].joint_names
-        self._model = build_model(parameters.current_values(self, PARAMETERS), arm)
-        self._live.configure(self._model)
+        renamed = arm.joint_names != self._arm.joint_names
+        self._arm = arm
+        self._settings = build_settings(parameters.current_values(self, PARAMETERS), arm)
+        self._live.configure(self._settings)
         if self._last_move is not None and renamed:
             self.get_logger().warning('the new robot_description renames the joints; the last '
                                       'trajectory names the old ones and is not recomputed')
@@ -162,20 +180,20 @@ class DynamicsNode(Node):
 
     def _read(self, data: bytes) -> dict:
         """Check a trajectory against the limits; return its arrays, in the arm's joint order."""
-        model = self._model
-        limit = conversions.trajectory_byte_limit(len(model['arm'].joint_names),
-                                                  model['max_points'], model['max_name_length'])
+        settings = self._settings
+        limit = conversions.trajectory_byte_limit(len(settings.arm.joint_names),
+                                                  settings.max_points, settings.max_name_length)
         if len(data) > limit:
             raise ValueError(f'its {len(data)} serialized bytes are more than a trajectory '
-                             f'within max_points ({model["max_points"]}) and max_name_length '
-                             f'({model["max_name_length"]}) can take ({limit})')
+                             f'within max_points ({settings.max_points}) and max_name_length '
+                             f'({settings.max_name_length}) can take ({limit})')
         trajectory = deserialize_message(data, JointTrajectory)
         frame_id = trajectory.header.frame_id
-        if len(frame_id) > model['max_name_length']:
+        if len(frame_id) > settings.max_name_length:
             raise ValueError(f'its frame_id has {len(frame_id)} characters, more than '
-                             f'max_name_length ({model["max_name_length"]}): {preview(frame_id)}')
+                             f'max_name_length ({settings.max_name_length}): {preview(frame_id)}')
         time, q, qd, qdd, derived = conversions.trajectory_arrays(
-            trajectory, model['arm'].joint_names, model['max_points'])
+            trajectory, settings.arm.joint_names, settings.max_points)
         if derived:
             self.get_logger().info('the trajectory has no velocities and accelerations: derived '
                                    'them from the positions by finite differences')
@@ -191,10 +209,10 @@ class DynamicsNode(Node):
 
         ``again`` marks a looped replay, which is not logged each time.
         """
-        model = self._model
-        arm, time = model['arm'], move['time']
+        settings = self._settings
+        arm, time = settings.arm, move['time']
         stamps, due = playback.schedule(time, move['start'], self.get_clock().now().nanoseconds,
-                                        model['playback_rate'], model['max_playback_duration'])
+                                        settings.playback_rate, settings.max_playback_duration)
         with np.errstate(all='ignore'):  # overflow is reported below, not as a warning
             terms = torque_terms(arm, move['q'], move['qd'], move['qdd'])
         if not np.isfinite(terms.total).all():
@@ -236,7 +254,7 @@ class DynamicsNode(Node):
             if not stream.again:
                 self.get_logger().info(f'played back the torques of a {len(stream.stamps)}-'
                                        f'point trajectory')
-            if (self._model['loop_playback'] and self._model['playback_rate'] > 0.0
+            if (self._settings.loop_playback and self._settings.playback_rate > 0.0
                     and self._last_move is not None):
                 now = self.get_clock().now().nanoseconds
                 self._guarded(lambda move: self._breakdown(move, again=True),
@@ -252,7 +270,7 @@ class DynamicsNode(Node):
         watched = {name: publisher for name, publisher in self._term_publishers.items()
                    if publisher.get_subscription_count()}
         # The node's own live subscription to joint_states is always one of the matches.
-        states = (self._model['playback_joint_states']
+        states = (self._settings.playback_joint_states
                   and self._state_publisher.get_subscription_count() > 1)
         names = stream.names
         message = JointTorques(header=Header(frame_id=stream.frame_id), joint_names=names)
