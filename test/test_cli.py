@@ -143,7 +143,7 @@ def test_figures_writes_every_png_and_names_each(tmp_path):
     done = run('figures', '--out', str(tmp_path / 'pictures'))
     assert done.returncode == 0, done.stderr
     named = done.stdout.split()
-    assert len(named) == 15 and all(path.endswith('.png') for path in named)
+    assert len(named) == 21 and all(path.endswith('.png') for path in named)
     assert sorted(named) == sorted(str(p) for p in (tmp_path / 'pictures').glob('*.png'))
 
 

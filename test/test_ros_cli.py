@@ -130,7 +130,7 @@ def test_the_demo_runs_the_experiment_over_dds_and_writes_the_figures(ros_domain
     assert list((tmp_path / 'temp').iterdir()) == []  # issue 15.12: no log folder left behind
     named = done.stdout.splitlines()[-1].split(': ')[-1]
     assert named == str(tmp_path / 'figures')
-    assert len(list((tmp_path / 'figures').glob('*.png'))) == 15
+    assert len(list((tmp_path / 'figures').glob('*.png'))) == 21
     lines = done.stdout.splitlines()
     assert sum(' OK ' in line for line in lines) == 4
     ratios = {line.split()[0]: float(line.split()[-1]) for line in lines

@@ -14,6 +14,7 @@ change of ``base_link`` or ``tip_link`` reads the last description again.
 Units: m, rad.
 """
 
+from dataclasses import dataclass
 import math
 
 from rclpy.node import Node
@@ -49,7 +50,17 @@ PARAMETERS = {
 }
 
 
-def build_solver(values: dict) -> dict:
+@dataclass(frozen=True)
+class Solver:
+    """The parameters' arm, the frame requests must be in, angle wrapping, the chain's links."""
+
+    arm: SixLinkArm
+    base_frame: str
+    wrap: bool
+    links: tuple[str | None, str | None]
+
+
+def build_solver(values: dict) -> Solver:
     """Build the arm and options of a full parameter set; ValueError when they do not fit."""
     lower = parameters.floats(values['lower_limits'], 'lower_limits', 6)
     upper = parameters.floats(values['upper_limits'], 'upper_limits', 6)
@@ -61,7 +72,7 @@ def build_solver(values: dict) -> dict:
                      le=values['le'], joint_names=joint_names, **limits)
     links = tuple(parameters.frame(values[name], name, values['max_name_length'])
                   if values[name] else None for name in ('base_link', 'tip_link'))
-    return {'arm': arm, 'base_frame': frame, 'wrap': values['wrap_angles'], 'links': links}
+    return Solver(arm, frame, values['wrap_angles'], links)
 
 
 def solvable_chain(text: str, links, max_name_length: int) -> SerialChain:
@@ -92,10 +103,10 @@ class IKServiceNode(Node):
                            f'{chain.base_link} to {chain.tip_link}: {ik_chain.method(chain)}')
         runner.watch_namesakes(self)
 
-    def _use(self, solver: dict) -> None:
-        links_changed = solver['links'] != self._solver['links']
+    def _use(self, solver: Solver) -> None:
+        links_changed = solver.links != self._solver.links
         self._solver = solver
-        self.get_logger().info(f'solver parameters updated: {solver["arm"]}')
+        self.get_logger().info(f'solver parameters updated: {solver.arm}')
         if links_changed and self._description is not None:
             try:
                 self._chain = self._read(self, self._description)
@@ -105,7 +116,7 @@ class IKServiceNode(Node):
                                           f'{shorten(str(error), 300)}')
 
     def _read(self, node, text: str) -> SerialChain:
-        chain = solvable_chain(text, self._solver['links'],
+        chain = solvable_chain(text, self._solver.links,
                                self.get_parameter('max_name_length').value)
         self._description = text
         return chain
@@ -124,12 +135,12 @@ class IKServiceNode(Node):
 
     def _answer(self, request, response):
         solver = self._solver
-        arm, frame = self._chain or solver['arm'], request.pose.header.frame_id
+        arm, frame = self._chain or solver.arm, request.pose.header.frame_id
         response.nearest = -1
-        if frame not in ('', solver['base_frame']):
+        if frame not in ('', solver.base_frame):
             response.error_code = SolveIK.Response.FRAME_TRANSFORM_FAILURE
             response.message = (f'pose is in frame {preview(frame)}; this solver takes poses '
-                                f'in {preview(solver["base_frame"])} (it does no tf lookups)')
+                                f'in {preview(solver.base_frame)} (it does no tf lookups)')
             return response
         try:
             seed = conversions.seed_positions(request.seed, arm.joint_names)
@@ -139,7 +150,7 @@ class IKServiceNode(Node):
             return response
         try:
             pose = conversions.matrix_from_pose(request.pose)
-            solutions = solve_ik(arm, pose, wrap=solver['wrap'], seed=seed)
+            solutions = solve_ik(arm, pose, wrap=solver.wrap, seed=seed)
         except ValueError as error:
             response.error_code = SolveIK.Response.INVALID_GOAL_CONSTRAINTS
             response.message = f'invalid pose: {error}'

@@ -18,16 +18,19 @@ peak speed within ``torque_limits`` (:mod:`robot_kinematics.core.speed_limit`)
 instead of ``peak_speed``. Units: m, m/s, s, rad, N m.
 """
 
+from dataclasses import dataclass
+
 from nav_msgs.msg import Path
 from rclpy.node import Node
 from robot_kinematics import paper
 from robot_kinematics.core.arm3 import ELBOWS
 from robot_kinematics.core.chain_dynamics import ChainInertia
 from robot_kinematics.core.models import ThreeLinkArm
-from robot_kinematics.core.pose_line import pose_line
+from robot_kinematics.core.pose_line import pose_line, PoseLine
 from robot_kinematics.core.rotations import pose_matrices
-from robot_kinematics.core.speed_limit import max_line_speed, max_peak_speed
-from robot_kinematics.core.trajectory import MAX_SAMPLES, PROFILES, straight_line
+from robot_kinematics.core.speed_limit import max_line_speed, max_peak_speed, SpeedLimit
+from robot_kinematics.core.trajectory import LineTrajectory, MAX_SAMPLES, PROFILES
+from robot_kinematics.core.trajectory import straight_line
 from robot_kinematics.core.validation import shorten
 from robot_kinematics.ros import conversions, description, parameters, runner
 from robot_kinematics.ros.parameters import Spec
@@ -55,7 +58,18 @@ PARAMETERS = {
 }
 
 
-def build_move(values: dict, arm: ThreeLinkArm | ChainInertia) -> dict:
+@dataclass(frozen=True)
+class BuiltMove:
+    """A sampled move with what its messages carry: frame, joints, speed, and the allowed speed."""
+
+    move: LineTrajectory | PoseLine
+    frame: str
+    joint_names: tuple[str, ...]
+    speed: float
+    allowed: SpeedLimit | None
+
+
+def build_move(values: dict, arm: ThreeLinkArm | ChainInertia) -> BuiltMove:
     """Build the sampled move of a full parameter set and arm; ValueError when there is none."""
     frame = parameters.frame(values['base_frame'], 'base_frame', values['max_name_length'])
     end = parameters.floats(values['end'], 'end', 3)
@@ -81,8 +95,7 @@ def build_move(values: dict, arm: ThreeLinkArm | ChainInertia) -> dict:
         speed = allowed.peak_speed if values['fastest'] else values['peak_speed']
         move = pose_line(arm.chain, start_q, end_pose, speed, values['period'],
                          values['profile'], values['max_samples'])
-    return {'move': move, 'frame': frame, 'joint_names': arm.joint_names, 'speed': speed,
-            'allowed': allowed}
+    return BuiltMove(move, frame, arm.joint_names, speed, allowed)
 
 
 class TrajectoryNode(Node):
@@ -112,24 +125,24 @@ class TrajectoryNode(Node):
             return
         self._publish(built)
 
-    def _publish(self, built: dict) -> None:
-        header = Header(stamp=self.get_clock().now().to_msg(), frame_id=built['frame'])
-        move = built['move']
+    def _publish(self, built: BuiltMove) -> None:
+        header = Header(stamp=self.get_clock().now().to_msg(), frame_id=built.frame)
+        move = built.move
         self._trajectory_publisher.publish(
-            conversions.trajectory_message(header, built['joint_names'], move))
+            conversions.trajectory_message(header, built.joint_names, move))
         self._path_publisher.publish(conversions.path_message(header, move))
-        self._speed_publisher.publish(Float64(data=built['speed']))
-        allowed = built['allowed']
+        self._speed_publisher.publish(Float64(data=built.speed))
+        allowed = built.allowed
         self.get_logger().info(f'published a {len(move.time)}-point trajectory of '
-                               f'{move.time[-1]:.3f} s at {built["speed"]:.6g} m/s')
+                               f'{move.time[-1]:.3f} s at {built.speed:.6g} m/s')
         if allowed is not None:
             self.get_logger().info(
                 f'the torque limits allow {allowed.peak_speed:.6g} m/s (joint '
                 f'{allowed.joint + 1} binds at t = {allowed.time:.4g} s'
                 + (', its velocity limit)' if allowed.binds == 'velocity' else ')'))
-            if built['speed'] > allowed.peak_speed:
+            if built.speed > allowed.peak_speed:
                 self.get_logger().warning(
-                    f'peak_speed {built["speed"]:g} m/s is faster than the torque limits allow '
+                    f'peak_speed {built.speed:g} m/s is faster than the torque limits allow '
                     f'({allowed.peak_speed:.6g} m/s); set fastest to run at that speed')
 
 
