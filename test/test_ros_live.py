@@ -223,7 +223,10 @@ def test_gaps_nan_missing_joints_and_repeats_reset_or_drop_with_a_warning(
     messages.insert(52, messages[51])                          # a repeat: dropped
     send(client_node, messages, outputs, int(stamps[-1]), '/resets/joint_states')
     log = node.log_path.read_text()
-    for words in ('a gap of 0.5', 'non-finite', 'lacks joints of this arm', 'repeated stamp',
+    # 'a gap of', not 'a gap of 0.5': states lost while the node's reader was still matching
+    # can leave an earlier gap of over 0.1 s, whose warning holds the next one back (one per
+    # kind in WARNING_PERIOD); the reset at the 0.5 s gap is checked by the torques below.
+    for words in ('a gap of', 'non-finite', 'lacks joints of this arm', 'repeated stamp',
                   'frame_id has 1000 characters, more than max_name_length (256)'):
         assert words in log, words
     # After each reset the output is back within the bound once the window refills.

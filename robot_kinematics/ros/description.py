@@ -129,20 +129,20 @@ def follow(node, use, read=three_link_arm, first=ThreeLinkArm(),
                                  f'{MAX_DESCRIPTION_BYTES}')
             model = read(node, deserialize_message(data, String).data)
         except ValueError as error:
-            logger.warning(f'refused a robot_description: {shorten(str(error), 500)}')
+            logger.warning(f'refused a robot_description: '
+                           f'{shorten(str(error), runner.LOG_LENGTH)}')
             return
-        except Exception as error:  # a subscription callback must not end the node
-            logger.error(f'failed on a robot_description: {shorten(repr(error), 500)}')
+        except Exception as error:
+            runner.log_failure(node, 'reading a robot_description', error)
             return
         if model == current[0]:
             return
         current[0] = model
-        logger.info(f'robot_description: {shorten(describe(model), 500)}')
+        logger.info(f'robot_description: {shorten(describe(model), runner.LOG_LENGTH)}')
         try:
             use(model)
         except Exception as error:
-            logger.error(f'failed to take the new robot_description: '
-                         f'{shorten(repr(error), 500)}')
+            runner.log_failure(node, 'taking the new robot_description', error)
 
     # Transient local for robot_state_publisher's latched description, volatile for a plain
     # publisher (ros2 topic pub): the same two as dynamics_node's trajectory input.

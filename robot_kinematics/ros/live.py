@@ -24,7 +24,7 @@ from robot_kinematics.core.chain_dynamics import state_terms
 from robot_kinematics.core.dynamics import TERM_NAMES
 from robot_kinematics.core.state_estimator import StateEstimator
 from robot_kinematics.core.validation import shorten
-from robot_kinematics.ros import conversions
+from robot_kinematics.ros import conversions, runner
 from robot_kinematics.ros.qos import QUIET, QUIET_SUBSCRIPTION, STREAM
 from robot_kinematics_msgs.msg import JointTorques
 from sensor_msgs.msg import JointState
@@ -78,12 +78,12 @@ class LiveBreakdown:
         now = time.monotonic()
         if now - self._warned.get(kind, -WARNING_PERIOD) >= WARNING_PERIOD:
             self._warned[kind] = now
-            self._node.get_logger().warning(f'joint_states: {shorten(text, 300)}')
+            self._node.get_logger().warning(f'joint_states: {shorten(text, runner.LOG_LENGTH)}')
 
     def _on_state(self, state: JointState) -> None:
         try:
             self._take(state)
-        except Exception as error:  # a subscription callback must not end the node
+        except Exception as error:  # no callback ends the node (runner.log_failure)
             self._estimator.reset()
             if self._node.context.ok():  # else a signal shut the node down mid-publish
                 self._warn('failure', f'failed on a state: {repr(error)}: filter reset')

@@ -17,6 +17,7 @@ change that leaves every value as it was applies nothing.
 
 from array import array
 from dataclasses import dataclass
+import weakref
 
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
@@ -124,8 +125,26 @@ def _guard(node, specs: dict, build, apply, built_from: dict) -> None:
     # A steady clock, so that the flush also runs while a simulated /clock stands still.
     flush_timer = node.create_timer(0.0, flush, clock=Clock(clock_type=ClockType.STEADY_TIME))
     flush_timer.cancel()
+    _SETTLE[node] = flush
     node.add_on_set_parameters_callback(validate)
     node.add_post_set_parameters_callback(schedule)
+
+
+_SETTLE = weakref.WeakKeyDictionary()
+"""Each managed node's flush of accepted changes not yet applied."""
+
+
+def settle(node) -> None:
+    """
+    Apply an accepted parameter change now if its rebuild is still waiting for the timer.
+
+    A change is applied from a timer, so that the parameters of one ``ros2 param set``
+    call (validated one by one) rebuild once; a request that arrives before that timer
+    runs (on a busy executor) must still see the change its caller has been told took.
+    """
+    flush = _SETTLE.get(node)
+    if flush is not None:
+        flush()
 
 
 def floats(values, name: str, count: int) -> tuple[float, ...]:

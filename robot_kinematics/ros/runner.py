@@ -41,6 +41,9 @@ from robot_kinematics.core.validation import shorten
 ERROR_LENGTH = 300
 """Characters of an error that a start-up failure prints."""
 
+LOG_LENGTH = 500
+"""Most characters of an input or an error that one log line quotes."""
+
 SIGNAL_CHECK_PERIOD = 0.1
 """Longest time, s, between two looks for a signal while the executor waits."""
 
@@ -144,3 +147,14 @@ def with_message_info(callback):
 
     deliver.__signature__ = inspect.signature(callback)
     return deliver
+
+
+def log_failure(node, what: str, error: Exception) -> None:
+    """
+    Log an unexpected failure of a callback as an error, and go on: no callback ends a node.
+
+    Quiet once the context is shut down: a signal that stops the node mid-publish makes
+    the publish raise, and that is not a failure to report.
+    """
+    if node.context.ok():
+        node.get_logger().error(f'{what} failed: {shorten(repr(error), LOG_LENGTH)}')

@@ -167,16 +167,17 @@ class DynamicsNode(Node):
         if len(data) >= LARGE_BYTES:
             self._release_timer.reset()
         self._last_move = None
+        parameters.settle(self)
         self._guarded(lambda message: self._breakdown(self._read(message)), data)
 
     def _guarded(self, work, argument) -> None:
         try:
             work(argument)
         except ValueError as error:
-            self.get_logger().warning(f'rejected a trajectory: {shorten(str(error), 500)}')
-        except Exception as error:  # a subscription callback must not end the node
-            if self.context.ok():
-                self.get_logger().error(f'failed on a trajectory: {shorten(repr(error), 500)}')
+            self.get_logger().warning(f'rejected a trajectory: '
+                                      f'{shorten(str(error), runner.LOG_LENGTH)}')
+        except Exception as error:
+            runner.log_failure(self, 'breaking down a trajectory', error)
 
     def _read(self, data: bytes) -> dict:
         """Check a trajectory against the limits; return its arrays, in the arm's joint order."""
@@ -233,11 +234,10 @@ class DynamicsNode(Node):
     def _play(self) -> None:
         try:
             self._advance()
-        except Exception as error:  # a timer callback must not end the node
+        except Exception as error:
             self._timer.cancel()
             self._playback = None
-            if self.context.ok():  # else a signal shut the node down mid-publish
-                self.get_logger().error(f'playback failed: {shorten(repr(error), 500)}')
+            runner.log_failure(self, 'the playback', error)
 
     def _advance(self) -> None:
         """Publish every point that is due, then re-time the timer for the next one."""

@@ -113,7 +113,7 @@ class IKServiceNode(Node):
             except ValueError as error:
                 self.get_logger().warning(f'the last robot_description has no solvable chain '
                                           f'between these links; the arm stays: '
-                                          f'{shorten(str(error), 300)}')
+                                          f'{shorten(str(error), runner.LOG_LENGTH)}')
 
     def _read(self, node, text: str) -> SerialChain:
         chain = solvable_chain(text, self._solver.links,
@@ -125,12 +125,13 @@ class IKServiceNode(Node):
         self._chain = chain
 
     def _solve(self, request, response):
+        parameters.settle(self)  # a change its caller was told took is in force
         try:
             return self._answer(request, response)
-        except Exception as error:  # the service must answer every request
-            self.get_logger().error(f'solve_ik failed: {shorten(repr(error), 300)}')
+        except Exception as error:  # the service answers every request
+            runner.log_failure(self, 'solve_ik', error)
             response.success, response.error_code = False, SolveIK.Response.FAILURE
-            response.message = f'internal error: {shorten(str(error), 300)}'
+            response.message = f'internal error: {shorten(str(error), runner.LOG_LENGTH)}'
             return response
 
     def _answer(self, request, response):

@@ -121,7 +121,8 @@ class TrajectoryNode(Node):
             built = build_move(parameters.current_values(self, PARAMETERS), arm)
         except Exception as error:  # any failure to build keeps the last move and the node
             self.get_logger().warning(f'the new arm has no valid move for these parameters, '
-                                      f'the last trajectory stays: {shorten(str(error), 300)}')
+                                      f'the last trajectory stays: '
+                                      f'{shorten(str(error), runner.LOG_LENGTH)}')
             return
         self._publish(built)
 
