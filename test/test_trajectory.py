@@ -87,3 +87,14 @@ def test_duration_follows_the_profile_peak():
         15 / 8 * length / 0.5)
     assert move_duration(paper.LINE_START, paper.LINE_END, 0.5, 'trapezoid') == pytest.approx(
         4 / 3 * length / 0.5)
+
+
+def test_rates_derived_from_positions_are_exact_for_a_quadratic_on_uneven_times():
+    """Second-order differences: exact for q = a t^2 + b t + c, whatever the spacing."""
+    from robot_kinematics.core.trajectory import rates_from_positions
+    time = np.cumsum(np.random.default_rng(1).uniform(0.005, 0.02, 40))
+    a, b, c = np.array([0.7, -1.3]), np.array([0.2, 0.5]), np.array([0.1, -0.4])
+    q = a * time[:, None] ** 2 + b * time[:, None] + c
+    qd, qdd = rates_from_positions(time, q)
+    np.testing.assert_allclose(qd, 2 * a * time[:, None] + b, rtol=0, atol=1e-10)
+    np.testing.assert_allclose(qdd, np.broadcast_to(2 * a, qdd.shape), rtol=0, atol=1e-6)

@@ -155,6 +155,24 @@ def straight_line(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
     return LineTrajectory(time, position, velocity, acceleration, q, qd, qdd)
 
 
+def rates_from_positions(time: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    r"""
+    Derive joint rates and accelerations from sampled positions by finite differences.
+
+    Second order everywhere (``numpy.gradient`` with ``edge_order=2``), on
+    uneven times too: inside,
+
+    .. math:: \dot q_k \approx \frac{h_{k-1}^2 q_{k+1} - h_k^2 q_{k-1}
+              + (h_k^2 - h_{k-1}^2) q_k}{h_k h_{k-1} (h_k + h_{k-1})}
+
+    with ``h_k = t_{k+1} - t_k``; the accelerations are the same difference of
+    the rates. ``time`` (N,) s with N >= 3, ``q`` (N, n) rad; returns (N, n)
+    rad/s and rad/s^2.
+    """
+    qd = np.gradient(q, time, axis=0, edge_order=2)
+    return qd, np.gradient(qd, time, axis=0, edge_order=2)
+
+
 def sampled_profile(start, end, peak_speed: float, period: float, profile: str,
                     max_samples: int):
     """

@@ -14,7 +14,7 @@ import rclpy
 
 from robot_kinematics import report
 from robot_kinematics.core.dynamics import TERM_NAMES
-from robot_kinematics.ros import client as ros_client, conversions, runner
+from robot_kinematics.ros import client as ros_client, runner
 from robot_kinematics.ros.conversions import seconds_from_time
 from robot_kinematics.ros.nodes.description_node import DescriptionNode
 from robot_kinematics.ros.nodes.dynamics_node import DynamicsNode
@@ -33,7 +33,7 @@ def solve(position, quaternion, frame_id: str, seed, timeout: float, as_json: bo
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
-    records = conversions.response_records(response)
+    records = response_records(response)
     nearest = response.nearest if response.nearest >= 0 else None
     result = {'success': response.success, 'error_code': response.error_code,
               'message': response.message, 'solutions': records, 'nearest': nearest}
@@ -88,3 +88,10 @@ def up(ros_arguments) -> int:
     return runner.run(IKServiceNode, TrajectoryNode, DynamicsNode, DescriptionNode,
                       args=['robot-kinematics', '--ros-args', *ros_arguments],
                       program='robot-kinematics ros up')
+
+
+def response_records(response) -> list[dict]:
+    """Turn a SolveIK response into :func:`robot_kinematics.report.records`."""
+    return report.records(response.configurations, [s.position for s in response.solutions],
+                          response.valid, response.status, response.position_errors,
+                          response.orientation_errors)

@@ -14,14 +14,14 @@ from builtin_interfaces.msg import Duration, Time
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 import numpy as np
-from robot_kinematics import report
 from robot_kinematics.core.dynamics import TERM_NAMES, TorqueTerms
 from robot_kinematics.core.ik6 import CONFIGURATIONS, IKStatus
 from robot_kinematics.core.pose_line import PoseLine
 from robot_kinematics.core.rotations import pose_matrices, quaternions_from_matrices
 from robot_kinematics.core.state_estimator import NANOSECONDS
-from robot_kinematics.core.trajectory import LineTrajectory
+from robot_kinematics.core.trajectory import LineTrajectory, rates_from_positions
 from robot_kinematics.core.validation import preview
+from robot_kinematics.ros import checks
 from robot_kinematics_msgs.msg import JointTorqueProfile, JointTorques
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Header
@@ -141,74 +141,39 @@ def trajectory_byte_limit(n_joints: int, max_points: int, max_name_length: int) 
 
 def trajectory_arrays(trajectory: JointTrajectory, joint_names, max_points: int):
     """
-    Read times (s) and q, qd, qdd (N, 3) of a trajectory, in the order of ``joint_names``.
+    Read times (s) and q, qd, qdd (N, joints) of a trajectory, in the order of ``joint_names``.
 
-    Returns ``(time, q, qd, qdd, derived)``: when every point lacks velocities
-    and accelerations, both are derived from the positions by second-order
-    finite differences (``numpy.gradient``, ``derived`` is True); a trajectory
-    with only some of them is rejected. Sizes are checked before any point is
-    read, so a rejected trajectory costs no more than its message.
+    The message is checked first (:mod:`robot_kinematics.ros.checks`);
+    returns ``(time, q, qd, qdd, derived)``: when no point has velocities and
+    accelerations, both come from the positions
+    (:func:`~robot_kinematics.core.trajectory.rates_from_positions`, ``derived`` True).
 
     Raises
     ------
     ValueError
-        For no points or more than ``max_points``, unknown, missing or repeated
-        joints, mismatched array lengths, NaN or infinite values, negative
-        times or times that do not increase; it quotes a bounded prefix of the
-        offending input.
+        What the check refuses, and NaN or infinite values (naming the point).
 
     """
-    names = list(trajectory.joint_names)
-    _check_names(names, list(joint_names))
-    points = trajectory.points
-    if not points:
-        raise ValueError('the trajectory has no points')
-    if len(points) > max_points:
-        raise ValueError(f'the trajectory has {len(points)} points, more than max_points '
-                         f'({max_points})')
-    n_joints = len(names)
-    columns = {'positions': [], 'velocities': [], 'accelerations': []}
-    for k, point in enumerate(points):
-        for field, values in columns.items():
-            entries = getattr(point, field)
-            if len(entries) not in (0, n_joints) or (field == 'positions' and not len(entries)):
-                raise ValueError(f'point {k} has {len(entries)} {field} for {n_joints} joints')
-            values.append(entries)
-    time_ns = np.array([nanoseconds(p.time_from_start) for p in points], dtype=np.int64)
-    if (time_ns < 0).any():
-        k = int(np.argmax(time_ns < 0))
-        raise ValueError(f'point {k} has a negative time_from_start '
-                         f'({time_ns[k] / NANOSECONDS:g} s)')
+    given = checks.check_trajectory(trajectory, joint_names, max_points)
+    time_ns = np.array([nanoseconds(p.time_from_start) for p in trajectory.points],
+                       dtype=np.int64)
+    checks.check_times(time_ns)
     time = time_ns / NANOSECONDS
-    if (np.diff(time_ns) <= 0).any():
-        k = int(np.argmax(np.diff(time_ns) <= 0)) + 1
-        raise ValueError(f'time_from_start must increase: point {k} is at {time[k]:g} s, '
-                         f'after {time[k - 1]:g} s')
+    names = list(trajectory.joint_names)
     order = [names.index(name) for name in joint_names]
-    q = np.array(columns['positions'], dtype=np.float64)[:, order]
-    rates = []
-    for field in ('velocities', 'accelerations'):
-        lengths = {len(entries) for entries in columns[field]}
-        if lengths == {n_joints}:
-            rates.append(np.array(columns[field], dtype=np.float64)[:, order])
-        elif lengths != {0}:
-            raise ValueError(f'some points have {field} and some do not')
-    derived = not rates
-    if derived:
-        if len(points) < 3:
-            raise ValueError('velocities and accelerations are missing and cannot be derived '
-                             'from fewer than 3 points')
+    points = trajectory.points
+    q = np.array([p.positions for p in points], dtype=np.float64)[:, order]
+    if given:
+        qd, qdd = (np.array([getattr(p, field) for p in points], dtype=np.float64)[:, order]
+                   for field in ('velocities', 'accelerations'))
+    else:
         with np.errstate(all='ignore'):  # huge positions overflow; the check below says so
-            qd = np.gradient(q, time, axis=0, edge_order=2)
-            rates = [qd, np.gradient(qd, time, axis=0, edge_order=2)]
-    elif len(rates) == 1:
-        raise ValueError('the trajectory has velocities or accelerations but not both')
-    qd, qdd = rates
+            qd, qdd = rates_from_positions(time, q)
     for name, values in (('positions', q), ('velocities', qd), ('accelerations', qdd)):
         if not np.isfinite(values).all():
             k = int(np.argmax(~np.isfinite(values).all(axis=1)))
             raise ValueError(f'point {k} has NaN or infinite {name}')
-    return time, q, qd, qdd, derived
+    return time, q, qd, qdd, not given
 
 
 def state_arrays(state: JointState, joint_names, max_joints: int, max_name_length: int,
@@ -257,21 +222,6 @@ def state_arrays(state: JointState, joint_names, max_joints: int, max_name_lengt
     q = [float(position[i]) for i in order]
     qd = [float(velocity[i]) for i in order] if len(velocity) else None
     return q, qd
-
-
-def _check_names(names: list, joint_names: list) -> None:
-    """Raise ValueError unless ``names`` are ``joint_names`` in some order, saying what differs."""
-    if len(names) != len(joint_names):
-        raise ValueError(f'the trajectory names {len(names)} joints ({preview(names)}); '
-                         f'this arm has {len(joint_names)}: {joint_names}')
-    if sorted(names) == sorted(joint_names):
-        return
-    repeated = sorted({name for name in names if names.count(name) > 1})
-    unknown = [name for name in names if name not in joint_names]
-    missing = [name for name in joint_names if name not in names]
-    details = '; '.join(f'{what} {preview(found)}' for what, found in (
-        ('repeated', repeated), ('unknown', unknown), ('missing', missing)) if found)
-    raise ValueError(f'joints {preview(names)} are not {joint_names}: {details}')
 
 
 def trajectory_start_ns(header: Header, now_ns: int, last_time: float) -> int:
@@ -357,10 +307,3 @@ def fill_solve_ik_response(response, solutions, joint_names, header: Header,
         response.error_code = response.NO_IK_SOLUTION
         response.message = 'no valid solution: ' + ', '.join(
             f'{label} {status}' for label, status in zip(labels, statuses))
-
-
-def response_records(response) -> list[dict]:
-    """Turn a SolveIK response into :func:`robot_kinematics.report.records`."""
-    return report.records(response.configurations, [s.position for s in response.solutions],
-                          response.valid, response.status, response.position_errors,
-                          response.orientation_errors)

@@ -25,7 +25,8 @@ from robot_kinematics.core.rotations import quaternions_from_matrices
 from robot_kinematics.core.trajectory import move_duration
 from robot_kinematics.paper import table1_pose
 from robot_kinematics.ros import client as ros_client, processes
-from robot_kinematics.ros.conversions import profile_terms, response_records, seconds_from_time
+from robot_kinematics.ros.commands import response_records
+from robot_kinematics.ros.conversions import profile_terms, seconds_from_time
 from robot_kinematics.ros.qos import LATCHED
 from trajectory_msgs.msg import JointTrajectory
 import yaml
