@@ -9,7 +9,6 @@ each point's state and total torque for robot_state_publisher.
 """
 
 from dataclasses import replace
-import time
 
 import numpy as np
 import pytest
@@ -164,9 +163,7 @@ def test_a_description_of_another_structure_is_refused_and_the_arm_kept(
         client_node.destroy_publisher(publisher)
     for name in ('trajectory', 'dynamics'):
         assert all(len(line) < 700 for line in nodes[name].log_path.read_text().splitlines())
-    deadline = time.monotonic() + 1.0
-    while time.monotonic() < deadline:
-        ros_client.executor_for(client_node).spin_once(timeout_sec=0.05)
+    ros_client.spin_for(client_node, 1.0)
     assert len(trajectories) == seen and on_the_line(PAPER, trajectories[-1])
     assert all(process.poll() is None for process in nodes.values())
 

@@ -8,7 +8,6 @@ stamp, so each passes alone and in any order.
 """
 
 import contextlib
-import time
 
 from builtin_interfaces.msg import Duration
 import numpy as np
@@ -228,9 +227,7 @@ def test_a_late_dynamics_node_gets_the_latched_trajectory_once(client_node, laun
         late_profiles.for_trajectory(trajectories[-1], 30.0)
         # Both of its subscriptions match the transient-local publisher; give the second
         # delivery as long as the first took to be taken, and check it was dropped.
-        deadline = time.monotonic() + 1.0
-        while time.monotonic() < deadline:
-            ros_client.executor_for(client_node).spin_once(timeout_sec=0.05)
+        ros_client.spin_for(client_node, 1.0)
         assert len(log_lines(late, 'publishing the torques')) == 1
         assert len(late_profiles.profiles) == 1
     finally:
@@ -453,7 +450,7 @@ def test_invalid_parameter_is_rejected_and_the_old_trajectory_kept(client_node, 
         client_node.destroy_subscription(probe)
 
 
-def current_values(node, target):
+def trajectory_parameters(node, target):
     client = ros_client.parameter_client(node, target, TIMEOUT)
     names = ['base_frame', 'start', 'end', 'peak_speed', 'profile', 'period', 'elbow',
              'max_samples', 'max_name_length']
@@ -471,14 +468,12 @@ def current_values(node, target):
 
 def count_after(node, trajectories, seen, wait=2.0):
     """Spin for ``wait`` s (the rebuild runs right after the request); count new trajectories."""
-    deadline = time.monotonic() + wait
-    while time.monotonic() < deadline:
-        ros_client.executor_for(node).spin_once(timeout_sec=0.05)
+    ros_client.spin_for(node, wait)
     return len(trajectories) - seen
 
 
 def test_an_unchanged_parameter_load_republishes_nothing(client_node, trajectories):
-    values = current_values(client_node, 'trajectory_node')
+    values = trajectory_parameters(client_node, 'trajectory_node')
     seen = len(trajectories)
     results = ros_client.set_parameters(client_node, 'trajectory_node', values)  # as a load
     assert all(result.successful for result in results)
@@ -486,7 +481,7 @@ def test_an_unchanged_parameter_load_republishes_nothing(client_node, trajectori
 
 
 def test_a_nine_parameter_load_republishes_once(client_node, trajectories):
-    values = current_values(client_node, 'trajectory_node')
+    values = trajectory_parameters(client_node, 'trajectory_node')
     changed = dict(values, peak_speed=0.7 if values['peak_speed'] != 0.7 else 0.6,
                    period=0.02 if values['period'] != 0.02 else 0.01)
     seen = len(trajectories)
@@ -502,7 +497,7 @@ def test_a_nine_parameter_load_republishes_once(client_node, trajectories):
 
 
 def test_start_and_end_swap_atomically(client_node, trajectories):
-    values = current_values(client_node, 'trajectory_node')
+    values = trajectory_parameters(client_node, 'trajectory_node')
     seen = len(trajectories)
     swapped = {'start': values['end'], 'end': values['start']}
     result = ros_client.set_parameters_atomically(client_node, 'trajectory_node', swapped)
@@ -573,10 +568,7 @@ def test_playback_follows_the_simulated_clock(client_node, launch):
                               and stream.subscription.get_publisher_count() > 0
                               and clock.get_subscription_count() > 0, 30.0, 'the sim node')
         # The sim node's clock reads 100 s before the trajectory comes; then the clock moves.
-        deadline = time.monotonic() + 0.5
-        while time.monotonic() < deadline:
-            tick(100.0)
-            ros_client.executor_for(client_node).spin_once(timeout_sec=0.05)
+        ros_client.spin_for(client_node, 0.5, lambda: tick(100.0))
         prime(client_node, stream.subscription, '/sim/joint_trajectory')
         stream.messages.clear()
         publisher.publish(sent)
@@ -585,10 +577,7 @@ def test_playback_follows_the_simulated_clock(client_node, launch):
                                   TIMEOUT, f'{due} points at sim time {now} s')
             if due == 1:
                 assert log_lines(sim, 'publishing the torques')
-            deadline = time.monotonic() + 0.3  # and no more than are due
-            while time.monotonic() < deadline:
-                ros_client.executor_for(client_node).spin_once(timeout_sec=0.05)
-                tick(now)
+            ros_client.spin_for(client_node, 0.3, lambda: tick(now))  # no more than are due
             assert len(stream.messages) == due, now
     finally:
         for entity in (clock, publisher):

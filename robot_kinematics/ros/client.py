@@ -73,6 +73,21 @@ def wait_until(node, condition, timeout: float, what: str) -> None:
         executor.spin_once(timeout_sec=0.05)
 
 
+def spin_for(node, seconds: float, each=None) -> None:
+    """
+    Spin ``node`` for ``seconds``, calling ``each()`` every turn when given.
+
+    A window to see that nothing more arrives, once the awaited event itself has been
+    waited for with :func:`wait_until`; never a wait for an event.
+    """
+    deadline = time.monotonic() + seconds
+    executor = executor_for(node)
+    while time.monotonic() < deadline:
+        if each is not None:
+            each()
+        executor.spin_once(timeout_sec=0.05)
+
+
 RESEND_AFTER = 0.5
 """Seconds an unanswered request waits before it is sent again; the wait doubles each time."""
 
