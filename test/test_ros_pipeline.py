@@ -434,6 +434,7 @@ def test_tool_path_follows_the_straight_line(client_node, pipeline, trajectories
     ({'end': list(paper.LINE_START)}, 'differ'),
     ({'profile': 'sine'}, 'profile'),
     ({'base_frame': ''}, 'base_frame'),
+    ({'torque_limits': [0.0] * 200_000}, 'torque_limits must hold 3 numbers, got 200000'),
 ])
 def test_invalid_parameter_is_rejected_and_the_old_trajectory_kept(client_node, trajectories,
                                                                    change, words):

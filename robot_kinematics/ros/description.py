@@ -47,13 +47,7 @@ def dynamics_model(node, text: str) -> ThreeLinkArm | ChainInertia:
     root link to the one leaf with its inertials (``chain_inertia_from_urdf``).
     Refused with both reasons when neither reads.
     """
-    try:
-        return three_link_arm(node, text)
-    except ValueError as paper_error:
-        try:
-            return _named_within_limit(node, chain_inertia_from_urdf(text))
-        except ValueError as chain_error:
-            raise ValueError(f'{paper_error}; as a chain: {chain_error}') from None
+    return _paper_arm_or_chain(node, text, lambda chain: None)
 
 
 def line_model(node, text: str) -> ThreeLinkArm | ChainInertia:
@@ -63,20 +57,24 @@ def line_model(node, text: str) -> ThreeLinkArm | ChainInertia:
     As :func:`dynamics_model`, refusing a chain of another number of joints: the
     3-link arm's lines are of its tool point, a 6-joint arm's of its tool pose.
     """
-    model = dynamics_model(node, text)
-    if isinstance(model, ChainInertia) and model.chain.n_joints != 6:
-        raise ValueError(f'{_why_not_paper(node, text)}; as a chain: straight lines need the '
-                         f"paper's 3-link arm or a 6-joint chain, this one has "
-                         f'{model.chain.n_joints} joints')
-    return model
+    def six_joints(chain: ChainInertia) -> None:
+        if chain.chain.n_joints != 6:
+            raise ValueError(f"straight lines need the paper's 3-link arm or a 6-joint chain, "
+                             f'this one has {chain.chain.n_joints} joints')
+    return _paper_arm_or_chain(node, text, six_joints)
 
 
-def _why_not_paper(node, text: str) -> str:
+def _paper_arm_or_chain(node, text: str, check) -> ThreeLinkArm | ChainInertia:
+    """Read the paper's 3-link arm, else the chain that ``check`` lets pass; both reasons."""
     try:
-        three_link_arm(node, text)
-    except ValueError as error:
-        return str(error)
-    return "the paper's 3-link arm"
+        return three_link_arm(node, text)
+    except ValueError as paper_error:
+        try:
+            chain = _named_within_limit(node, chain_inertia_from_urdf(text))
+            check(chain)
+            return chain
+        except ValueError as chain_error:
+            raise ValueError(f'{paper_error}; as a chain: {chain_error}') from None
 
 
 def _named_within_limit(node, model):

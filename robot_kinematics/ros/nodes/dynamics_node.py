@@ -148,6 +148,7 @@ class DynamicsNode(Node):
 
     def _use_arm(self, arm: ThreeLinkArm | ChainInertia) -> None:
         """Take a new described arm and recompute the last trajectory's torques with it."""
+        parameters.settle(self)  # a change built with the old arm goes in first, not after
         renamed = arm.joint_names != self._arm.joint_names
         self._arm = arm
         self._settings = build_settings(parameters.current_values(self, PARAMETERS), arm)

@@ -3,7 +3,8 @@
 """
 ``ik_service_node``: the ``solve_ik`` service (``robot_kinematics_msgs/srv/SolveIK``).
 
-Answers every request with the eight closed-form solutions of its arm or with
+Answers every request with every solution of its arm (eight for the closed forms,
+16 slots for the search: :mod:`robot_kinematics.core.ik_chain`) or with
 ``success=false``, an error code and the reason; it never dies on input. The arm
 is the 6-joint chain from ``base_link`` to ``tip_link`` of the latest
 ``robot_description`` it can solve (:mod:`robot_kinematics.ros.description`),

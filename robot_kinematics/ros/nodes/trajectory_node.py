@@ -73,9 +73,9 @@ def build_move(values: dict, arm: ThreeLinkArm | ChainInertia) -> BuiltMove:
     """Build the sampled move of a full parameter set and arm; ValueError when there is none."""
     frame = parameters.frame(values['base_frame'], 'base_frame', values['max_name_length'])
     end = parameters.floats(values['end'], 'end', 3)
-    limits = tuple(float(v) for v in values['torque_limits'])
+    limits = values['torque_limits']
     limited = any(limits)
-    if limited:
+    if limited or len(limits) not in (3, len(arm.joint_names)):  # all 0, of 3 or n: none
         limits = parameters.floats(limits, 'torque_limits', len(arm.joint_names))
     if values['fastest'] and not limited:
         raise ValueError('fastest needs torque_limits (a torque > 0 N m for each joint)')
@@ -116,6 +116,7 @@ class TrajectoryNode(Node):
         runner.watch_namesakes(self)
 
     def _use_arm(self, arm: ThreeLinkArm | ChainInertia) -> None:
+        parameters.settle(self)  # a change built with the old arm goes in first, not after
         self._arm = arm
         try:
             built = build_move(parameters.current_values(self, PARAMETERS), arm)
