@@ -59,10 +59,13 @@ def test_chain_forward_kinematics_equals_pinocchio(name, rng):
     data = model.createData()
     tip = model.getFrameId('tool0')
     q = within_limits(chain, rng, 1000)
-    expected = forward_kinematics(chain, q)
+    expected = forward_kinematics(chain, q)  # a batch: axis by axis
     for k in range(len(q)):
         pinocchio.framesForwardKinematics(model, data, configuration(model, q[k]))
         np.testing.assert_allclose(data.oMf[tip].homogeneous, expected[k], rtol=0, atol=1e-12)
+        if k < 20:  # one configuration: as 4x4 matrices
+            np.testing.assert_allclose(data.oMf[tip].homogeneous, forward_kinematics(chain, q[k]),
+                                       rtol=0, atol=1e-12)
 
 
 @pytest.mark.parametrize('name', sorted(ROBOTS) + ['paper'])

@@ -16,6 +16,18 @@ At ``q = 0`` joint ``i``'s axis in the base frame is ``omega_i`` through the
 point ``p_i`` (its frame's origin), and the tip is at ``home``; the chain is
 then the product of exponentials ``T(q) = e^{xi_1 q_1} ... e^{xi_n q_n} home``
 with ``e^{xi q} x = p + R(omega, q) (x - p)``, the form the IK works in.
+
+The forward kinematics turns each joint about ``z`` instead: with ``P_i`` a
+rotation taking ``z`` to ``a_i``, ``R(a_i, q) = P_i R_z(q) P_i^T``, so
+
+.. math::
+
+    T_{base\_tip}(q) = F_0 R_z(q_1) F_1 R_z(q_2) \cdots R_z(q_n) F_n,
+    \quad F_0 = O_1 P_1, \; F_i = P_i^T O_{i+1} P_{i+1}, \; F_n = P_n^T O_{tip}
+
+and a URDF's right angles make most entries of ``F_i`` zero: one joint then
+costs a handful of multiplications per sample, column by column
+(:func:`compose_chain`).
 """
 
 from dataclasses import dataclass
@@ -25,7 +37,12 @@ import math
 import numpy as np
 import numpy.typing as npt
 
+from robot_kinematics.core.backend import ARRAY
 from robot_kinematics.core.validation import finite_array
+
+ROUNDING = 1e-15
+"""Entries of the constant ``F_i`` below this are zero: what ``cos(pi / 2)`` leaves of a right
+angle in a URDF's ``rpy``. Dropping one moves a pose by less than 1e-15 m a metre of link."""
 
 
 def rotations_about(axes: np.ndarray, angles: np.ndarray) -> np.ndarray:
@@ -44,7 +61,11 @@ def rotations_about(axes: np.ndarray, angles: np.ndarray) -> np.ndarray:
     rows = ((c + xv * x, xy - zs, xz + ys),
             (xy + zs, c + yv * y, yz - xs),
             (xz - ys, yz + xs, c + z * z * v))
-    return np.stack([np.stack(row, -1) for row in rows], -2)
+    rotations = np.empty(np.broadcast_shapes(x.shape, angles.shape) + (3, 3))
+    for i, row in enumerate(rows):
+        for j, entry in enumerate(row):
+            rotations[..., i, j] = entry
+    return rotations
 
 
 @dataclass(frozen=True)
@@ -125,6 +146,88 @@ class SerialChain:
             points.append(frame[:3, 3].copy())
         return np.array(omegas), np.array(points), frame @ self.tip_matrix
 
+    @cached_property
+    def z_matrices(self) -> np.ndarray:
+        """``F_0 .. F_n`` of the module's product, an (n + 1, 4, 4) array."""
+        turns = [np.eye(4)]
+        for axis in self.axes:
+            turn = np.eye(4)
+            turn[:3, :3] = _z_to(np.array(axis))
+            turns.append(turn)
+        turns.append(np.eye(4))
+        links = list(self.origin_matrices) + [self.tip_matrix]
+        frames = np.array([turns[k].T @ link @ turns[k + 1] for k, link in enumerate(links)])
+        frames[np.abs(frames) < ROUNDING] = 0.0
+        return frames
+
+    @cached_property
+    def z_form(self) -> tuple[tuple[tuple[tuple[float, ...], ...], tuple[float, ...]], ...]:
+        """``F_0 .. F_n`` as ``(rotation rows, translation)`` of floats."""
+        return tuple((tuple(map(tuple, frame[:3, :3].tolist())), tuple(frame[:3, 3].tolist()))
+                     for frame in self.z_matrices)
+
+
+def _z_to(axis: np.ndarray) -> np.ndarray:
+    """Find a rotation whose third column is the unit ``axis``, a signed permutation if it can."""
+    helper = np.zeros(3)
+    helper[np.argmin(np.abs(axis))] = 1.0  # a coordinate axis, exact when ``axis`` is one too
+    first = np.cross(helper, axis)
+    first /= np.linalg.norm(first)
+    return np.column_stack([first, np.cross(axis, first), axis])
+
+
+def compose_chain(chain: SerialChain, q: np.ndarray) -> tuple[np.ndarray, ...]:
+    """
+    Multiply the module's product ``F_0 R_z(q_1) F_1 ... F_n``, one axis at a time.
+
+    Parameters
+    ----------
+    chain : SerialChain
+        The chain.
+    q : numpy.ndarray, shape (n, ...)
+        ``q[i]`` holds joint i's angle (rad) of every sample.
+
+    Returns
+    -------
+    x_axis, y_axis, z_axis, position : numpy.ndarray, shape (3, ...) each
+        The columns of ``T_base_tip``.
+
+    """
+    cos_q, sin_q = ARRAY.cos_sin_many(q)
+    rotation, shift = chain.z_form[0]
+    lone = (3,) + (1,) * (q.ndim - 1)
+    axes = [np.reshape([row[j] for row in rotation], lone) for j in range(3)]
+    position = np.reshape(shift, lone)
+    for k in range(chain.n_joints):
+        c, s = cos_q[k][None], sin_q[k][None]
+        x, y, z = axes
+        axes = [c * x + s * y, c * y - s * x, z]
+        rotation, shift = chain.z_form[k + 1]
+        position = _sum(position, *(_product(t, axis) for t, axis in zip(shift, axes)))
+        axes = [_sum(*(_product(row[j], axis) for row, axis in zip(rotation, axes)))
+                for j in range(3)]
+    return (*axes, position)
+
+
+def _product(factor: float, column):
+    """``factor * column``, with no arithmetic for the factors 0, 1 and -1."""
+    if factor == 0.0:
+        return 0.0
+    if factor == 1.0:
+        return column
+    return -column if factor == -1.0 else factor * column
+
+
+def _sum(*terms):
+    """Add the terms, leaving out the float zeros."""
+    terms = [term for term in terms if not (isinstance(term, float) and term == 0.0)]
+    if not terms:
+        return 0.0
+    total = terms[0]
+    for term in terms[1:]:
+        total = total + term
+    return total
+
 
 def chain_forward_kinematics(chain: SerialChain, q: npt.ArrayLike) -> np.ndarray:
     """
@@ -143,14 +246,28 @@ def chain_forward_kinematics(chain: SerialChain, q: npt.ArrayLike) -> np.ndarray
 
     """
     q = finite_array(q, 'q', (chain.n_joints,))
-    rotations = rotations_about(np.array(chain.axes), q)
-    pose = np.broadcast_to(np.eye(4), q.shape[:-1] + (4, 4)).copy()
-    joint = np.zeros(q.shape[:-1] + (4, 4))
-    joint[..., 3, 3] = 1.0
-    for k, origin in enumerate(chain.origin_matrices):
-        joint[..., :3, :3] = rotations[..., k, :, :]
-        pose = pose @ origin @ joint
-    return pose @ chain.tip_matrix
+    if q[..., 0].size < FEW:
+        cos_q, sin_q = np.cos(q), np.sin(q)
+        turns = np.zeros(q.shape + (4, 4))
+        turns[..., 0, 0] = turns[..., 1, 1] = cos_q
+        turns[..., 1, 0], turns[..., 0, 1] = sin_q, -sin_q
+        turns[..., 2, 2] = turns[..., 3, 3] = 1.0
+        frames = chain.z_matrices
+        pose = frames[0]
+        for k in range(chain.n_joints):
+            pose = pose @ turns[..., k, :, :] @ frames[k + 1]
+        return pose
+    columns = compose_chain(chain, np.moveaxis(q, -1, 0))
+    pose = np.zeros(q.shape[:-1] + (4, 4))
+    for j, column in enumerate(columns):
+        pose[..., :3, j] = np.moveaxis(column, 0, -1)
+    pose[..., 3, 3] = 1.0
+    return pose
+
+
+FEW = 64
+"""Below this many configurations the product is taken as 4x4 matrices, each NumPy call then
+costing more than its arithmetic; above it axis by axis."""
 
 
 def chain_jacobian(chain: SerialChain, q: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray]:

@@ -485,13 +485,18 @@ def _fit_limits(arm: SixLinkArm, q: np.ndarray, status: np.ndarray, seed) -> Non
 
 
 def _residuals(arm: SixLinkArm, q, goal, xp):
-    """
-    Measure position (m) and rotation angle (rad) errors of the FK of ``q``.
+    """Measure position (m) and rotation angle (rad) errors of the FK of ``q``."""
+    return pose_errors(compose(arm.chain, q, xp), goal, xp)
 
-    ``goal`` holds the requested ``n, o, a, p`` columns. The angle uses
+
+def pose_errors(columns, goal, xp):
+    """
+    Measure position (m) and rotation angle (rad) by which a pose misses another.
+
+    Both are ``n, o, a, p`` columns, component by component. The angle uses
     ``||R_fk - R||_F = 2 sqrt(2) sin(angle / 2)``, accurate near zero.
     """
-    (nx, ny, nz), (ox, oy, oz), (ax, ay, az), (px, py, pz) = compose(arm.chain, q, xp)
+    (nx, ny, nz), (ox, oy, oz), (ax, ay, az), (px, py, pz) = columns
     (gnx, gny, gnz), (gox, goy, goz), (gax, gay, gaz), (gpx, gpy, gpz) = goal
     position_sq = (px - gpx) ** 2 + (py - gpy) ** 2 + (pz - gpz) ** 2
     chord_sq = ((nx - gnx) ** 2 + (ny - gny) ** 2 + (nz - gnz) ** 2

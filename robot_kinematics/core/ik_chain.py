@@ -41,11 +41,13 @@ import numpy.typing as npt
 
 from robot_kinematics.core import ik_search
 from robot_kinematics.core.angles import wrap_to_pi
-from robot_kinematics.core.chain import chain_forward_kinematics, rotations_about, SerialChain
+from robot_kinematics.core.backend import ARRAY
+from robot_kinematics.core.chain import chain_forward_kinematics, compose_chain, FEW
+from robot_kinematics.core.chain import rotations_about, SerialChain
 from robot_kinematics.core.dh import forward_kinematics
 from robot_kinematics.core.ik6 import _fit_limits, _not_a_transform, _raise_for_first
-from robot_kinematics.core.ik6 import _too_far, CONFIGURATIONS, HALF_OVER_ROOT_TWO
-from robot_kinematics.core.ik6 import IKSolutions, IKStatus, POSITION_BOUND
+from robot_kinematics.core.ik6 import _too_far, CONFIGURATIONS, IKSolutions, IKStatus
+from robot_kinematics.core.ik6 import pose_errors, POSITION_BOUND
 from robot_kinematics.core.ik6 import RIGIDITY_TOLERANCE, solve_ik
 from robot_kinematics.core.ik_parts import GEOMETRY_TOLERANCE, meeting_point, normal_to, parallel
 from robot_kinematics.core.ik_parts import polish, rotate, targets, turn
@@ -247,11 +249,13 @@ def _keep_better(where, better, pairs) -> None:
 
 
 def _residuals(chain, q, poses):
-    """Position (m) and rotation angle (rad) by which the solutions ``q`` miss their poses."""
-    fk = chain_forward_kinematics(chain, q)
-    position_error = np.linalg.norm(fk[..., :3, 3] - poses[:, None, :3, 3], axis=-1)
-    chord = np.linalg.norm(fk[..., :3, :3] - poses[:, None, :3, :3], axis=(-2, -1))
-    return position_error, 2.0 * np.arcsin(np.minimum(chord * HALF_OVER_ROOT_TWO, 1.0))
+    """Position (m) and rotation angle (rad) by which the solutions ``q`` (M, K, 6) miss."""
+    if q.shape[0] * q.shape[1] < FEW:
+        columns = np.moveaxis(chain_forward_kinematics(chain, q)[..., :3, :], (-2, -1), (1, 0))
+    else:
+        columns = compose_chain(chain, np.moveaxis(q, -1, 0))
+    goal = [[poses[:, None, i, j] for i in range(3)] for j in range(4)]
+    return pose_errors(tuple(map(tuple, columns)), goal, ARRAY)
 
 
 def _pairs(pairs) -> str:
