@@ -126,7 +126,7 @@ def ur5e_line():
     model = chain_inertia_from_urdf(ROBOTS['ur5e'].urdf())
     end = pose_matrices(UR5E_LINE['end_position'], UR5E_LINE['end_quaternion'])
     moves = {speed: pose_line(model.chain, UR5E_LINE['start_joints'], end, speed,
-                              UR5E_PERIOD * paper.PEAK_SPEEDS[0] / speed, PROFILE)
+                              UR5E_PERIOD * paper.PEAK_SPEEDS[0] / speed, profile=PROFILE)
              for speed in paper.PEAK_SPEEDS}
     return moves, {speed: chain_torque_terms(model, move.q, move.qd, move.qdd)
                    for speed, move in moves.items()}
@@ -200,7 +200,8 @@ def path_figure(move, arm: ThreeLinkArm, speed: float) -> Figure:
 
 def speed_limit_figure(arm: ThreeLinkArm, limits=EXAMPLE_TORQUE_LIMITS) -> Figure:
     """Plot every joint's torque along the fastest move within ``limits`` against its limit."""
-    limit = max_peak_speed(arm, paper.LINE_START, paper.LINE_END, limits, PROFILE, ELBOW)
+    limit = max_peak_speed(arm, paper.LINE_START, paper.LINE_END, limits, profile=PROFILE,
+                           elbow=ELBOW)
     move = paper.line_move(arm, limit.peak_speed, PROFILE, ELBOW)
     total = joint_torque_terms(arm, move.q, move.qd, move.qdd).total
     figure = Figure(figsize=(8.0, 5.0), layout='constrained')

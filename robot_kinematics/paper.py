@@ -51,7 +51,7 @@ def line_move(arm: ThreeLinkArm = ThreeLinkArm(), speed: float = PEAK_SPEEDS[0],
               profile: str = 'quintic', elbow: str = 'up') -> LineTrajectory:
     """Sample the paper's straight line at ``speed`` (m/s), :data:`SAMPLES_PER_MOVE` intervals."""
     return straight_line(arm, LINE_START, LINE_END, speed, sample_period(speed, profile),
-                         profile, elbow)
+                         profile=profile, elbow=elbow)
 
 
 def joint_torque_peaks(arm: ThreeLinkArm = ThreeLinkArm(), speeds=PEAK_SPEEDS, joint: int = 1,

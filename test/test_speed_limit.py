@@ -22,8 +22,8 @@ SAMPLES = 401
 def peak_torques(arm, speed, limits, profile='quintic', elbow='up'):
     """Each joint's largest |tau| over the move at ``speed`` (m/s), N m."""
     period = move_duration(paper.LINE_START, paper.LINE_END, speed, profile) / SAMPLES
-    move = straight_line(arm, paper.LINE_START, paper.LINE_END, speed, period, profile, elbow,
-                         max_samples=SAMPLES + 1)
+    move = straight_line(arm, paper.LINE_START, paper.LINE_END, speed, period, profile=profile,
+                         elbow=elbow, max_samples=SAMPLES + 1)
     return np.abs(joint_torque_terms(arm, move.q, move.qd, move.qdd).total).max(axis=0)
 
 
@@ -51,8 +51,8 @@ def test_closed_form_speed_equals_bisection_on_the_full_breakdown(arm, profile, 
     gravity_peak = peak_torques(arm, 1e-9, None, profile)
     for _ in range(4):
         limits = gravity_peak * rng.uniform(1.05, 3.0, 3) + rng.uniform(0.5, 5.0, 3)
-        limit = max_peak_speed(arm, paper.LINE_START, paper.LINE_END, limits, profile,
-                               samples=SAMPLES)
+        limit = max_peak_speed(arm, paper.LINE_START, paper.LINE_END, limits,
+                               profile=profile, samples=SAMPLES)
         assert limit.peak_speed == pytest.approx(bisected_speed(arm, limits, profile),
                                                  rel=1e-9)
 

@@ -13,7 +13,7 @@ from robot_kinematics.core.trajectory import move_duration, PROFILES, straight_l
 
 @pytest.mark.parametrize('profile', PROFILES)
 def test_move_is_straight_at_rest_at_both_ends_and_reaches_the_peak(arm3, profile):
-    move = straight_line(arm3, paper.LINE_START, paper.LINE_END, 0.5, 0.001, profile)
+    move = straight_line(arm3, paper.LINE_START, paper.LINE_END, 0.5, 0.001, profile=profile)
     start, end = np.array(paper.LINE_START), np.array(paper.LINE_END)
     np.testing.assert_allclose(move.position[[0, -1]], [start, end], atol=1e-12)
     np.testing.assert_allclose(tool_position(arm3, move.q), move.position, atol=1e-12)
@@ -28,7 +28,7 @@ def test_move_is_straight_at_rest_at_both_ends_and_reaches_the_peak(arm3, profil
 
 @pytest.mark.parametrize('profile', PROFILES)
 def test_joint_rates_are_the_time_derivatives_of_the_joint_angles(arm3, profile):
-    move = straight_line(arm3, paper.LINE_START, paper.LINE_END, 1.0, 1e-4, profile)
+    move = straight_line(arm3, paper.LINE_START, paper.LINE_END, 1.0, 1e-4, profile=profile)
     dt = np.diff(move.time)[:-1]
     smooth = profile == 'quintic'  # the trapezoid's acceleration jumps at two instants
     np.testing.assert_allclose((move.q[2:] - move.q[:-2])[:-1] / (2 * dt[:-1, None]),
@@ -40,8 +40,8 @@ def test_joint_rates_are_the_time_derivatives_of_the_joint_angles(arm3, profile)
 
 @pytest.mark.parametrize('profile', PROFILES)
 def test_doubling_the_speed_quadruples_inertia_and_velocity_terms_only(arm3, profile):
-    slow = straight_line(arm3, paper.LINE_START, paper.LINE_END, 0.5, 0.02, profile)
-    fast = straight_line(arm3, paper.LINE_START, paper.LINE_END, 1.0, 0.01, profile)
+    slow = straight_line(arm3, paper.LINE_START, paper.LINE_END, 0.5, 0.02, profile=profile)
+    fast = straight_line(arm3, paper.LINE_START, paper.LINE_END, 1.0, 0.01, profile=profile)
     np.testing.assert_allclose(fast.time * 2, slow.time, rtol=1e-15)
     slow_terms = joint_torque_terms(arm3, slow.q, slow.qd, slow.qdd)
     fast_terms = joint_torque_terms(arm3, fast.q, fast.qd, fast.qdd)

@@ -53,7 +53,7 @@ def rotations_about(axes: np.ndarray, angles: np.ndarray) -> np.ndarray:
     """
     axes, angles = np.asarray(axes, dtype=np.float64), np.asarray(angles, dtype=np.float64)
     x, y, z = np.moveaxis(axes, -1, 0)
-    s, c = np.sin(angles), np.cos(angles)
+    c, s = ARRAY.cos_sin(angles)
     v = 1.0 - c
     xs, ys, zs = x * s, y * s, z * s
     xv, yv = x * v, y * v

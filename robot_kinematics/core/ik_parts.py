@@ -12,6 +12,7 @@ parallel, the distance between their lines is below it (m).
 
 import numpy as np
 
+from robot_kinematics.core.backend import ARRAY
 from robot_kinematics.core.chain import chain_jacobian, SerialChain
 from robot_kinematics.core.subproblems import cross
 
@@ -57,9 +58,9 @@ def turn(omega, angle, v):
               + \omega (\omega \cdot v)(1 - \cos\theta)
     """
     omega, angle = np.asarray(omega), np.asarray(angle)[..., None]
-    cosine = np.cos(angle)
+    cosine, sine = ARRAY.cos_sin(angle)
     along = np.sum(omega * v, axis=-1, keepdims=True) * (1.0 - cosine)
-    return v * cosine + cross(omega, v) * np.sin(angle) + omega * along
+    return v * cosine + cross(omega, v) * sine + omega * along
 
 
 def normal_to(axis):

@@ -81,7 +81,7 @@ def axis_angle(rotation: np.ndarray) -> tuple[np.ndarray, float]:
 
 
 def pose_line(chain: SerialChain, start_q: npt.ArrayLike, end_pose: npt.ArrayLike,
-              peak_speed: float, period: float, profile: str = 'quintic',
+              peak_speed: float, period: float, *, profile: str = 'quintic',
               max_samples: int = MAX_SAMPLES, rate_limited: bool = True) -> PoseLine:
     """
     Sample the Cartesian line from configuration ``start_q`` to ``end_pose`` (4x4).

@@ -76,7 +76,7 @@ MAX_TORQUE = 1e9
 
 
 def max_peak_speed(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
-                   torque_limits: npt.ArrayLike, profile: str = 'quintic', elbow: str = 'up',
+                   torque_limits: npt.ArrayLike, *, profile: str = 'quintic', elbow: str = 'up',
                    samples: int = SAMPLES) -> SpeedLimit:
     """
     Find the highest peak tool speed of the straight line within ``|tau_i| <= torque_limits[i]``.
@@ -104,15 +104,15 @@ def max_peak_speed(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
     """
     limits = _limits(torque_limits, 3, samples)
     duration = move_duration(start, end, REFERENCE_SPEED, profile)
-    move = straight_line(arm, start, end, REFERENCE_SPEED, duration / samples, profile, elbow,
-                         max_samples=samples + 1)
+    move = straight_line(arm, start, end, REFERENCE_SPEED, duration / samples,
+                         profile=profile, elbow=elbow, max_samples=samples + 1)
     terms = joint_torque_terms(arm, move.q, move.qd, move.qdd)
     return fastest(terms.gravity, terms.total - terms.gravity, limits, move.time,
                    move.position)
 
 
 def max_line_speed(model, start_q: npt.ArrayLike, end_pose: npt.ArrayLike,
-                   torque_limits: npt.ArrayLike, profile: str = 'quintic',
+                   torque_limits: npt.ArrayLike, *, profile: str = 'quintic',
                    samples: int = SAMPLES) -> SpeedLimit:
     """
     Find the highest peak tool speed of a 6-joint arm's Cartesian line within its limits.
@@ -141,7 +141,7 @@ def max_line_speed(model, start_q: npt.ArrayLike, end_pose: npt.ArrayLike,
     start = chain_forward_kinematics(model.chain, start_q)[:3, 3]
     duration = move_duration(start, np.asarray(end_pose)[:3, 3], REFERENCE_SPEED, profile)
     line = pose_line(model.chain, start_q, end_pose, REFERENCE_SPEED, duration / samples,
-                     profile, max_samples=samples + 1, rate_limited=False)
+                     profile=profile, max_samples=samples + 1, rate_limited=False)
     terms = chain_torque_terms(model, line.q, line.qd, line.qdd)
     allowed = fastest(terms.gravity, terms.total - terms.gravity, limits, line.time,
                       line.position)

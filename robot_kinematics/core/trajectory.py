@@ -110,7 +110,7 @@ def _segment(start, end, peak_speed: float, profile: str):
 
 
 def straight_line(arm: ThreeLinkArm, start: npt.ArrayLike, end: npt.ArrayLike,
-                  peak_speed: float, period: float, profile: str = 'quintic',
+                  peak_speed: float, period: float, *, profile: str = 'quintic',
                   elbow: str = 'up', max_samples: int = MAX_SAMPLES) -> LineTrajectory:
     """
     Sample the straight-line move from ``start`` to ``end``.

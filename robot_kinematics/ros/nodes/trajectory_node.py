@@ -81,20 +81,22 @@ def build_move(values: dict, arm: ThreeLinkArm | ChainInertia) -> BuiltMove:
         raise ValueError('fastest needs torque_limits (a torque > 0 N m for each joint)')
     if isinstance(arm, ThreeLinkArm):
         start = parameters.floats(values['start'], 'start', 3)
-        allowed = (max_peak_speed(arm, start, end, limits, values['profile'], values['elbow'])
+        allowed = (max_peak_speed(arm, start, end, limits, profile=values['profile'],
+                                  elbow=values['elbow'])
                    if limited else None)
         speed = allowed.peak_speed if values['fastest'] else values['peak_speed']
-        move = straight_line(arm, start, end, speed, values['period'], values['profile'],
-                             values['elbow'], values['max_samples'])
+        move = straight_line(arm, start, end, speed, values['period'],
+                             profile=values['profile'], elbow=values['elbow'],
+                             max_samples=values['max_samples'])
     else:
         start_q = parameters.floats(values['start_joints'], 'start_joints', 6)
         end_pose = pose_matrices(end, parameters.floats(values['end_quaternion'],
                                                         'end_quaternion', 4))
-        allowed = (max_line_speed(arm, start_q, end_pose, limits, values['profile'])
+        allowed = (max_line_speed(arm, start_q, end_pose, limits, profile=values['profile'])
                    if limited else None)
         speed = allowed.peak_speed if values['fastest'] else values['peak_speed']
         move = pose_line(arm.chain, start_q, end_pose, speed, values['period'],
-                         values['profile'], values['max_samples'])
+                         profile=values['profile'], max_samples=values['max_samples'])
     return BuiltMove(move, frame, arm.joint_names, speed, allowed)
 
 

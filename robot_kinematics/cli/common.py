@@ -1,0 +1,108 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""What the subcommands share: one-line errors, the joint, URDF and line flags, the arm read."""
+
+import argparse
+
+import numpy as np
+
+from robot_kinematics import paper
+from robot_kinematics.core.arm3 import ELBOWS
+from robot_kinematics.core.models import SixLinkArm
+from robot_kinematics.core.trajectory import PROFILES
+from robot_kinematics.core.urdf import MAX_DESCRIPTION_LENGTH
+
+
+class NoSolution(ValueError):
+    """The command found nothing valid; ``result`` is still printed (status 1)."""
+
+    def __init__(self, message: str, result):
+        super().__init__(message)
+        self.result = result
+
+
+class Parser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line."""
+
+    def error(self, message):
+        self.exit(2, f'{self.prog}: error: {message}\n')
+
+
+def joints(args, name: str, required: bool = True):
+    """Joint angles in rad from ``--<name>`` (rad) or ``--<name>-deg``."""
+    radians, degrees = getattr(args, name), getattr(args, f'{name}_deg')
+    if radians is not None:
+        return np.asarray(radians, dtype=np.float64)
+    if degrees is not None:
+        return np.radians(degrees)
+    if required:
+        raise ValueError(f'give --{name.replace("_", "-")} (rad) or '
+                         f'--{name.replace("_", "-")}-deg')
+    return None
+
+
+def add_joint_flags(parser, name: str, count, help_text: str) -> None:
+    """Add ``--<name>`` (rad) and ``--<name>-deg``, one of the two."""
+    group = parser.add_mutually_exclusive_group()
+    flag = name.replace('_', '-')
+    group.add_argument(f'--{flag}', type=float, nargs=count, metavar='RAD',
+                       help=help_text + ', rad')
+    group.add_argument(f'--{flag}-deg', type=float, nargs=count, metavar='DEG',
+                       help=help_text + ', deg')
+
+
+def add_urdf_flags(parser, help_text: str) -> None:
+    """Add ``--urdf``, ``--base`` and ``--tip``."""
+    parser.add_argument('--urdf', metavar='FILE', help=help_text)
+    parser.add_argument('--base', metavar='LINK', help='base link (default: the root)')
+    parser.add_argument('--tip', metavar='LINK', help='tip link (default: the one leaf)')
+
+
+def add_pose_line_flags(parser) -> None:
+    """Add the start and end flags of a 6-joint arm's Cartesian line (with ``--urdf``)."""
+    add_joint_flags(parser, 'start_joints', 6, 'with --urdf: the start configuration')
+    parser.add_argument('--end-position', type=float, nargs=3, metavar='M',
+                        help='with --urdf: the end tool position, m')
+    parser.add_argument('--end-quaternion', type=float, nargs=4, metavar=('X', 'Y', 'Z', 'W'),
+                        help='with --urdf: the end orientation')
+
+
+def add_line_flags(parser, timed: bool = True) -> None:
+    """Add the 3-link arm's line: its ends, profile and elbow, and with ``timed`` its speed."""
+    for flag, default in (('--start', paper.LINE_START), ('--end', paper.LINE_END)):
+        parser.add_argument(flag, type=float, nargs=3, metavar='M', default=default,
+                            help=f"{flag[2:]} point, m (default: the paper's)")
+    if timed:
+        parser.add_argument('--speed', type=float, default=0.5, help='peak tool speed, m/s')
+        parser.add_argument('--period', type=float, default=0.01, help='sample period, s')
+    parser.add_argument('--profile', choices=PROFILES, default='quintic')
+    parser.add_argument('--elbow', choices=ELBOWS, default='up')
+
+
+def arm(args):
+    """Read the arm of ``--urdf`` (``--base`` to ``--tip``), else take the paper's 6-link arm."""
+    if args.urdf is None:
+        return SixLinkArm()
+    from robot_kinematics.core.urdf_chain import chain_from_urdf
+    return chain_from_urdf(read_text(args.urdf), args.base, args.tip)
+
+
+def chain_inertia(args):
+    """Read the chain of ``--urdf`` with its inertials."""
+    from robot_kinematics.core.urdf_chain import chain_inertia_from_urdf
+    return chain_inertia_from_urdf(read_text(args.urdf), args.base, args.tip)
+
+
+def chain_of(arm):
+    """Give the joint chain of the paper's arm, or the URDF chain itself."""
+    return arm.chain if isinstance(arm, SixLinkArm) else arm
+
+
+def read_text(path: str, limit: int = MAX_DESCRIPTION_LENGTH) -> str:
+    """Read at most ``limit + 1`` characters of a file, one line of error when it cannot be."""
+    try:
+        with open(path, encoding='utf-8') as file:
+            return file.read(limit + 1)
+    except (OSError, UnicodeDecodeError) as error:
+        raise ValueError(f'cannot read {path[:200]!r}: '
+                         f'{getattr(error, "strerror", None) or error}') from None
