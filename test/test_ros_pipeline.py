@@ -7,8 +7,6 @@ Every test publishes or asks for what it checks and identifies it by its own
 stamp, so each passes alone and in any order.
 """
 
-import contextlib
-
 from builtin_interfaces.msg import Duration
 import numpy as np
 import pytest
@@ -20,6 +18,7 @@ from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.trajectory import straight_line
 from robot_kinematics.ros import client as ros_client, processes
+from robot_kinematics.ros.client import Collector
 from robot_kinematics.ros.conversions import (duration_from_seconds, nanoseconds,
                                               profile_terms, time_from_nanoseconds)
 from robot_kinematics.ros.qos import LATCHED, STREAM, VOLATILE
@@ -38,14 +37,10 @@ TIMEOUT = 20.0
 def pipeline(launch, client_node, profiles):
     """Both nodes, once the dynamics node has taken the trajectory node's first move."""
     started = {'trajectory': launch('trajectory_node'), 'dynamics': launch('dynamics_node')}
-    first = []
-    subscription = client_node.create_subscription(JointTrajectory, 'joint_trajectory',
-                                                   first.append, LATCHED)
-    try:
-        ros_client.wait_until(client_node, lambda: first, TIMEOUT, 'the first trajectory')
-        profiles.for_trajectory(first[0], TIMEOUT)  # it cannot replace a test's one later
-    finally:
-        client_node.destroy_subscription(subscription)
+    with Collector(client_node, JointTrajectory, 'joint_trajectory', LATCHED) as first:
+        ros_client.wait_until(client_node, lambda: first.messages, TIMEOUT,
+                              'the first trajectory')
+        profiles.for_trajectory(first.messages[0], TIMEOUT)  # it cannot replace a test's later
     return started
 
 
@@ -54,24 +49,36 @@ def profiles(client_node):
     return ros_client.ProfileCollector(client_node)
 
 
-@contextlib.contextmanager
-def every_trajectory(node):
-    """Collect every trajectory_node publication from now on (the latched one first)."""
-    received = []
-    subscription = node.create_subscription(JointTrajectory, 'joint_trajectory',
-                                            received.append, EVERY_MOVE)
-    try:
-        ros_client.wait_until(node, lambda: received, TIMEOUT, 'the latched trajectory')
-        yield received
-    finally:
-        node.destroy_subscription(subscription)
-
-
 @pytest.fixture
 def trajectories(client_node, pipeline):
     """Every trajectory_node publication from now on (the latched one first)."""
-    with every_trajectory(client_node) as received:
-        yield received
+    with Collector(client_node, JointTrajectory, 'joint_trajectory', EVERY_MOVE) as every:
+        ros_client.wait_until(client_node, lambda: every.messages, TIMEOUT,
+                              'the latched trajectory')
+        yield every.messages
+
+
+@pytest.fixture
+def change_parameters(client_node):
+    """
+    Set a node's parameters for one test; they are set back after it.
+
+    Returns the ``SetParametersResult`` (a list of them, one a parameter, when
+    not ``atomically``: as ``ros2 param load`` sets them). Whatever the test
+    leaves, the next starts from the values the pipeline had: each test passes
+    alone and in any order.
+    """
+    before = []
+
+    def change(target: str, values: dict, atomically: bool = True):
+        before.append((target, parameter_values(client_node, target, list(values))))
+        if atomically:
+            return ros_client.set_parameters_atomically(client_node, target, values)
+        return ros_client.set_parameters(client_node, target, values)
+
+    yield change
+    for target, values in reversed(before):
+        assert ros_client.set_parameters_atomically(client_node, target, values).successful
 
 
 def expected_move(speed, period=0.01):
@@ -154,18 +161,13 @@ def log_lines(process, words):
     return [line for line in process.log_path.read_text().splitlines() if words in line]
 
 
-def test_published_trajectory_is_the_core_move(client_node, pipeline):
-    received = []
-    probe = client_node.create_subscription(JointTrajectory, 'joint_trajectory',
-                                            received.append, LATCHED)
-    try:
-        ros_client.set_parameters_atomically(client_node, 'trajectory_node',
-                                             {'peak_speed': 0.5, 'period': 0.01})
+def test_published_trajectory_is_the_core_move(client_node, pipeline, change_parameters):
+    with Collector(client_node, JointTrajectory, 'joint_trajectory', LATCHED) as probe:
+        change_parameters('trajectory_node', {'peak_speed': 0.5, 'period': 0.01})
         move = expected_move(0.5)
+        received = probe.messages
         ros_client.wait_until(client_node, lambda: received and len(received[-1].points) == len(
             move.time), TIMEOUT, 'the 0.5 m/s trajectory')
-    finally:
-        client_node.destroy_subscription(probe)
     message = received[-1]
     assert list(message.joint_names) == NAMES
     for field, values in (('positions', move.q), ('velocities', move.qd),
@@ -174,10 +176,10 @@ def test_published_trajectory_is_the_core_move(client_node, pipeline):
                                    rtol=0, atol=1e-15)
 
 
-def test_speed_change_drives_the_dynamics_node_end_to_end(client_node, trajectories, profiles):
+def test_speed_change_drives_the_dynamics_node_end_to_end(client_node, trajectories, profiles,
+                                                          change_parameters):
     for speed in (1.0, 0.5):
-        result = ros_client.set_parameters_atomically(client_node, 'trajectory_node',
-                                                      {'peak_speed': speed})
+        result = change_parameters('trajectory_node', {'peak_speed': speed})
         assert result.successful, result.reason
         move = expected_move(speed)
         ros_client.wait_until(client_node, lambda: len(trajectories[-1].points) == len(
@@ -207,48 +209,39 @@ def test_the_profile_holds_exactly_the_current_trajectory(client_node, pipeline,
     publish(client_node, second)
     profiles.for_trajectory(second, TIMEOUT)
     # A late subscriber of the latched profile gets the current trajectory's and nothing older.
-    late = ros_client.ProfileCollector(client_node)
-    try:
+    with ros_client.ProfileCollector(client_node) as late:
         latest = late.for_trajectory(second, TIMEOUT)
         assert len(late.profiles) == 1 and len(latest.time_from_start) == 2
-        assert_profile_is_the_core_breakdown(latest, np.tile([0.1, 0.2, -0.3], (2, 1)),
-                                             np.tile([0.3, 0.0, -0.2], (2, 1)), np.zeros((2, 3)),
-                                             [0.0, 0.1])
-    finally:
-        client_node.destroy_subscription(late.subscription)
+    assert_profile_is_the_core_breakdown(latest, np.tile([0.1, 0.2, -0.3], (2, 1)),
+                                         np.tile([0.3, 0.0, -0.2], (2, 1)), np.zeros((2, 3)),
+                                         [0.0, 0.1])
 
 
 def test_a_late_dynamics_node_gets_the_latched_trajectory_once(client_node, launch,
                                                                trajectories):
     late = launch('dynamics_node', '-r', '__ns:=/late', '-r',
                   'joint_trajectory:=/joint_trajectory', alias='late_dynamics')
-    late_profiles = ros_client.ProfileCollector(client_node, '/late/joint_torque_profile')
-    try:
+    with ros_client.ProfileCollector(client_node, '/late/joint_torque_profile') as late_profiles:
         late_profiles.for_trajectory(trajectories[-1], 30.0)
         # Both of its subscriptions match the transient-local publisher; give the second
         # delivery as long as the first took to be taken, and check it was dropped.
         ros_client.spin_for(client_node, 1.0)
-        assert len(log_lines(late, 'publishing the torques')) == 1
-        assert len(late_profiles.profiles) == 1
-    finally:
-        client_node.destroy_subscription(late_profiles.subscription)
+    assert len(log_lines(late, 'publishing the torques')) == 1
+    assert len(late_profiles.profiles) == 1
 
 
 def test_a_late_stream_subscriber_gets_nothing_from_a_superseded_trajectory(
-        client_node, pipeline):
-    assert ros_client.set_parameters_atomically(client_node, 'dynamics_node',
-                                                {'playback_rate': 0.0}).successful
-    try:
-        early = ros_client.TorqueCollector(client_node)
+        client_node, pipeline, change_parameters):
+    assert change_parameters('dynamics_node', {'playback_rate': 0.0}).successful
+    superseded = trajectory(client_node, points=[point(k) for k in range(50)])
+    with ros_client.TorqueCollector(client_node) as early:
         prime(client_node, early.subscription)
-        superseded = trajectory(client_node, points=[point(k) for k in range(50)])
         publish(client_node, superseded)
         wanted = ros_client.point_stamps(superseded)
         ros_client.wait_until(client_node, lambda: wanted <= {
             nanoseconds(m.header.stamp) for m in early.messages}, TIMEOUT,
             'the whole stream of the superseded trajectory')
-        client_node.destroy_subscription(early.subscription)
-        late = ros_client.TorqueCollector(client_node)
+    with ros_client.TorqueCollector(client_node) as late:
         prime(client_node, late.subscription)
         superseded_stamps = ros_client.point_stamps(superseded)
         assert not superseded_stamps & {nanoseconds(m.header.stamp) for m in late.messages}
@@ -256,11 +249,8 @@ def test_a_late_stream_subscriber_gets_nothing_from_a_superseded_trajectory(
         current = trajectory(client_node, points=[point(k) for k in range(7)])
         publish(client_node, current)
         late.wait_for(7, TIMEOUT)
-        stamps = {nanoseconds(m.header.stamp) for m in late.messages}
-        assert stamps == ros_client.point_stamps(current)
-    finally:
-        ros_client.set_parameters_atomically(client_node, 'dynamics_node',
-                                             {'playback_rate': 1.0})
+    stamps = {nanoseconds(m.header.stamp) for m in late.messages}
+    assert stamps == ros_client.point_stamps(current)
 
 
 def publication_times(node, collector) -> dict:
@@ -275,16 +265,13 @@ def publication_times(node, collector) -> dict:
 
 def stream_of(node, sent) -> tuple[dict, set]:
     """Publish ``sent``; return when each of its stream messages went out, and their stamps."""
-    stream = ros_client.TorqueCollector(node)
-    try:
+    with ros_client.TorqueCollector(node) as stream:
         prime(node, stream.subscription)
         published = publication_times(node, stream)
         publish(node, sent)
         wanted = ros_client.point_stamps(sent)
         ros_client.wait_until(node, lambda: wanted <= set(published), TIMEOUT,
                               'the stream of the trajectory')
-    finally:
-        node.destroy_subscription(stream.subscription)
     return published, wanted
 
 
@@ -297,21 +284,17 @@ def test_real_time_stream_is_never_stamped_ahead_of_its_publication(client_node,
 
 
 def test_term_topics_carry_the_terms_in_effort(client_node, pipeline):
-    gravity = []
-    subscription = client_node.create_subscription(JointState, 'joint_torques/gravity',
-                                                   gravity.append, STREAM)
-    try:
-        prime(client_node, subscription)
-        positions = [[0.1 * k, 0.2, -0.3 + 0.05 * k] for k in range(5)]
-        sent = trajectory(client_node, points=[point(k, positions=positions[k],
-                                                     time_from_start=duration_from_seconds(
-                                                         0.01 * k)) for k in range(5)])
+    positions = [[0.1 * k, 0.2, -0.3 + 0.05 * k] for k in range(5)]
+    sent = trajectory(client_node, points=[point(k, positions=positions[k],
+                                                 time_from_start=duration_from_seconds(0.01 * k))
+                                           for k in range(5)])
+    wanted = ros_client.point_stamps(sent)
+    with Collector(client_node, JointState, 'joint_torques/gravity', STREAM) as stream:
+        prime(client_node, stream.subscription)
         publish(client_node, sent)
-        wanted = ros_client.point_stamps(sent)
+        gravity = stream.messages
         ros_client.wait_until(client_node, lambda: wanted <= {
             nanoseconds(m.header.stamp) for m in gravity}, TIMEOUT, 'the gravity messages')
-    finally:
-        client_node.destroy_subscription(subscription)
     received = sorted((m for m in gravity if nanoseconds(m.header.stamp) in wanted),
                       key=lambda m: nanoseconds(m.header.stamp))
     expected = joint_torque_terms(ARM, positions, np.zeros((5, 3)), np.zeros((5, 3))).gravity
@@ -363,19 +346,16 @@ def test_bad_trajectories_are_rejected_with_a_logged_reason(client_node, pipelin
     assert 'Warning' not in dynamics.log_path.read_text().replace('[WARN]', '')
 
 
-def test_a_slow_playback_of_a_far_point_is_refused_before_any_overflow(client_node, pipeline):
+def test_a_slow_playback_of_a_far_point_is_refused_before_any_overflow(client_node, pipeline,
+                                                                       change_parameters):
     """Issue 15.4: 1e8 s at a hundredth of real time overflowed an int64 cast and passed."""
     dynamics = pipeline['dynamics']
     logged = len(log_lines(dynamics, 'rejected a trajectory'))
-    results = ros_client.set_parameters(client_node, 'dynamics_node', {'playback_rate': 0.01})
-    assert results[0].successful
-    try:
-        publish(client_node, trajectory(client_node, points=[
-            point(0), point(1, time_from_start=Duration(sec=100_000_000))]))
-        ros_client.wait_until(client_node, lambda: len(log_lines(
-            dynamics, 'rejected a trajectory')) > logged, TIMEOUT, 'the logged rejection')
-    finally:
-        ros_client.set_parameters(client_node, 'dynamics_node', {'playback_rate': 1.0})
+    assert change_parameters('dynamics_node', {'playback_rate': 0.01}).successful
+    publish(client_node, trajectory(client_node, points=[
+        point(0), point(1, time_from_start=Duration(sec=100_000_000))]))
+    ros_client.wait_until(client_node, lambda: len(log_lines(
+        dynamics, 'rejected a trajectory')) > logged, TIMEOUT, 'the logged rejection')
     line = log_lines(dynamics, 'rejected a trajectory')[-1]
     assert 'playback would end 1e+10 s from now' in line
     assert 'RuntimeWarning' not in dynamics.log_path.read_text()
@@ -411,12 +391,9 @@ def test_missing_rates_are_derived_from_the_positions(client_node, pipeline, pro
 
 def test_tool_path_follows_the_straight_line(client_node, pipeline, trajectories):
     from nav_msgs.msg import Path
-    paths = []
-    subscription = client_node.create_subscription(Path, 'tool_path', paths.append, LATCHED)
-    try:
+    with Collector(client_node, Path, 'tool_path', LATCHED) as tool_path:
+        paths = tool_path.messages
         ros_client.wait_until(client_node, lambda: paths, TIMEOUT, 'the latched tool path')
-    finally:
-        client_node.destroy_subscription(subscription)
     positions = np.array([[p.pose.position.x, p.pose.position.y, p.pose.position.z]
                           for p in paths[-1].poses])
     speed = 0.5 if len(positions) == len(expected_move(0.5).time) else 1.0
@@ -441,25 +418,25 @@ def test_invalid_parameter_is_rejected_and_the_old_trajectory_kept(client_node, 
     last = trajectories[-1]
     results = ros_client.set_parameters(client_node, 'trajectory_node', change)
     assert not results[0].successful and words in results[0].reason
-    late = []
-    probe = client_node.create_subscription(JointTrajectory, 'joint_trajectory', late.append,
-                                            LATCHED)
-    try:
-        ros_client.wait_until(client_node, lambda: late, TIMEOUT, 'the latched trajectory')
-        assert late[-1].header.stamp == last.header.stamp
-    finally:
-        client_node.destroy_subscription(probe)
+    with Collector(client_node, JointTrajectory, 'joint_trajectory', LATCHED) as probe:
+        ros_client.wait_until(client_node, lambda: probe.messages, TIMEOUT,
+                              'the latched trajectory')
+    assert probe.messages[-1].header.stamp == last.header.stamp
 
 
-def trajectory_parameters(node, target):
+TRAJECTORY_PARAMETERS = ['base_frame', 'start', 'end', 'peak_speed', 'profile', 'period',
+                         'elbow', 'max_samples', 'max_name_length']
+
+
+def parameter_values(node, target: str, names=TRAJECTORY_PARAMETERS) -> dict:
+    """Read ``names`` of node ``target`` as Python values."""
     client = ros_client.parameter_client(node, target, TIMEOUT)
-    names = ['base_frame', 'start', 'end', 'peak_speed', 'profile', 'period', 'elbow',
-             'max_samples', 'max_name_length']
     future = client.get_parameters(names)
     ros_client.wait_until(node, future.done, TIMEOUT, 'the parameters')
     values = {}
     for name, value in zip(names, future.result().values):
         values[name] = {ParameterType.PARAMETER_STRING: value.string_value,
+                        ParameterType.PARAMETER_BOOL: value.bool_value,
                         ParameterType.PARAMETER_DOUBLE: value.double_value,
                         ParameterType.PARAMETER_INTEGER: value.integer_value,
                         ParameterType.PARAMETER_DOUBLE_ARRAY: list(value.double_array_value),
@@ -474,44 +451,36 @@ def count_after(node, trajectories, seen, wait=2.0):
 
 
 def test_an_unchanged_parameter_load_republishes_nothing(client_node, trajectories):
-    values = trajectory_parameters(client_node, 'trajectory_node')
+    values = parameter_values(client_node, 'trajectory_node')
     seen = len(trajectories)
     results = ros_client.set_parameters(client_node, 'trajectory_node', values)  # as a load
     assert all(result.successful for result in results)
     assert count_after(client_node, trajectories, seen) == 0
 
 
-def test_a_nine_parameter_load_republishes_once(client_node, trajectories):
-    values = trajectory_parameters(client_node, 'trajectory_node')
+def test_a_nine_parameter_load_republishes_once(client_node, trajectories, change_parameters):
+    values = parameter_values(client_node, 'trajectory_node')
     changed = dict(values, peak_speed=0.7 if values['peak_speed'] != 0.7 else 0.6,
                    period=0.02 if values['period'] != 0.02 else 0.01)
     seen = len(trajectories)
-    results = ros_client.set_parameters(client_node, 'trajectory_node', changed)
-    try:
-        assert len(results) == 9 and all(result.successful for result in results)
-        assert count_after(client_node, trajectories, seen) == 1
-        expected = straight_line(ARM, paper.LINE_START, paper.LINE_END, changed['peak_speed'],
-                                 changed['period'])
-        assert len(trajectories[-1].points) == len(expected.time)
-    finally:
-        ros_client.set_parameters_atomically(client_node, 'trajectory_node', values)
+    results = change_parameters('trajectory_node', changed, atomically=False)
+    assert len(results) == 9 and all(result.successful for result in results)
+    assert count_after(client_node, trajectories, seen) == 1
+    expected = straight_line(ARM, paper.LINE_START, paper.LINE_END, changed['peak_speed'],
+                             changed['period'])
+    assert len(trajectories[-1].points) == len(expected.time)
 
 
-def test_start_and_end_swap_atomically(client_node, trajectories):
-    values = trajectory_parameters(client_node, 'trajectory_node')
+def test_start_and_end_swap_atomically(client_node, trajectories, change_parameters):
+    values = parameter_values(client_node, 'trajectory_node')
     seen = len(trajectories)
-    swapped = {'start': values['end'], 'end': values['start']}
-    result = ros_client.set_parameters_atomically(client_node, 'trajectory_node', swapped)
-    try:
-        assert result.successful, result.reason
-        assert count_after(client_node, trajectories, seen) == 1
-        first = trajectories[-1].points[0].positions
-        np.testing.assert_allclose(first, straight_line(
-            ARM, values['end'], values['start'], values['peak_speed'], values['period']).q[0],
-            atol=1e-15)
-    finally:
-        ros_client.set_parameters_atomically(client_node, 'trajectory_node', {
-            'start': values['start'], 'end': values['end']})
+    result = change_parameters('trajectory_node', {'start': values['end'], 'end': values['start']})
+    assert result.successful, result.reason
+    assert count_after(client_node, trajectories, seen) == 1
+    first = trajectories[-1].points[0].positions
+    np.testing.assert_allclose(first, straight_line(
+        ARM, values['end'], values['start'], values['peak_speed'], values['period']).q[0],
+        atol=1e-15)
 
 
 @pytest.mark.parametrize('change, words', [
@@ -529,19 +498,16 @@ def test_dynamics_node_rejects_bad_parameters(client_node, pipeline, change, wor
     assert pipeline['dynamics'].poll() is None
 
 
-def test_paced_playback_spreads_the_points_over_the_scaled_duration(client_node, pipeline):
+def test_paced_playback_spreads_the_points_over_the_scaled_duration(client_node, pipeline,
+                                                                    change_parameters):
     rate = 4.0
-    assert ros_client.set_parameters_atomically(client_node, 'dynamics_node',
-                                                {'playback_rate': rate}).successful
+    assert change_parameters('dynamics_node', {'playback_rate': rate}).successful
     move = expected_move(0.5, 0.05)
-    try:
-        published, wanted = stream_of(client_node, trajectory(client_node, points=[
-            point(k, positions=q, velocities=qd, accelerations=qdd,
-                  time_from_start=duration_from_seconds(t))
-            for k, (t, q, qd, qdd) in enumerate(zip(move.time, move.q.tolist(), move.qd.tolist(),
-                                                    move.qdd.tolist()))]))
-    finally:
-        ros_client.set_parameters_atomically(client_node, 'dynamics_node', {'playback_rate': 1.0})
+    published, wanted = stream_of(client_node, trajectory(client_node, points=[
+        point(k, positions=q, velocities=qd, accelerations=qdd,
+              time_from_start=duration_from_seconds(t))
+        for k, (t, q, qd, qdd) in enumerate(zip(move.time, move.q.tolist(), move.qd.tolist(),
+                                                move.qdd.tolist()))]))
     times = sorted(published[s] for s in wanted)
     spread = (times[-1] - times[0]) * 1e-9
     duration = move.time[-1] / rate
@@ -583,7 +549,7 @@ def test_playback_follows_the_simulated_clock(client_node, launch):
     finally:
         for entity in (clock, publisher):
             client_node.destroy_publisher(entity)
-        client_node.destroy_subscription(stream.subscription)
+        stream.close()
 
 
 def test_a_looped_playback_is_logged_once(client_node, launch):
@@ -594,14 +560,13 @@ def test_a_looped_playback_is_logged_once(client_node, launch):
                for argument in ('-r', f'{topic}:=/loop/{topic}')]
     node = launch('dynamics_node', '-r', '__node:=loop_dynamics', *outputs, '-p',
                   'loop_playback:=true', '-p', 'playback_rate:=20.0', alias='loop')
-    stream = ros_client.TorqueCollector(client_node, '/loop/joint_torques')
     try:
-        ros_client.wait_until(client_node, lambda: stream.subscription.get_publisher_count(),
-                              TIMEOUT, 'the looping node')
-        publish(client_node, trajectory(client_node), topic='/loop/joint_trajectory')
-        stream.wait_for(9, TIMEOUT)  # three points, three times
+        with ros_client.TorqueCollector(client_node, '/loop/joint_torques') as stream:
+            ros_client.wait_until(client_node, lambda: stream.subscription.get_publisher_count(),
+                                  TIMEOUT, 'the looping node')
+            publish(client_node, trajectory(client_node), topic='/loop/joint_trajectory')
+            stream.wait_for(9, TIMEOUT)  # three points, three times
     finally:
-        client_node.destroy_subscription(stream.subscription)
         processes.stop(node)
     text = node.log_path.read_text()
     assert text.count('publishing the torques of a 3-point trajectory') == 1, text

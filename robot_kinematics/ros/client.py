@@ -156,14 +156,37 @@ def point_stamps(trajectory) -> set[int]:
     return {start + nanoseconds(point.time_from_start) for point in trajectory.points}
 
 
-class ProfileCollector:
+class Collector:
+    """
+    Keeps every message of one subscription in ``messages``; ``with`` it to end it after.
+
+    As a context manager (``with Collector(node, JointState, 'joint_states', qos) as got:``)
+    the subscription is destroyed when the block ends, however it ends.
+    """
+
+    def __init__(self, node, message_type, topic: str, qos, receive=None):
+        self.messages: list = []
+        self._node = node
+        self.subscription = node.create_subscription(
+            message_type, topic, receive or self.messages.append, qos)
+
+    def close(self) -> None:
+        """Destroy the subscription."""
+        self._node.destroy_subscription(self.subscription)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *_exception) -> None:
+        self.close()
+
+
+class ProfileCollector(Collector):
     """Subscribes to the latched ``joint_torque_profile`` and keeps every profile received."""
 
     def __init__(self, node, topic: str = 'joint_torque_profile'):
-        self.profiles: list[JointTorqueProfile] = []
-        self._node = node
-        self.subscription = node.create_subscription(JointTorqueProfile, topic,
-                                                     self.profiles.append, LATCHED)
+        super().__init__(node, JointTorqueProfile, topic, LATCHED)
+        self.profiles: list[JointTorqueProfile] = self.messages
 
     def for_trajectory(self, trajectory, timeout: float = 10.0) -> JointTorqueProfile:
         """Spin until the profile of ``trajectory`` (same start, same points) is in; return it."""
@@ -183,7 +206,7 @@ class ProfileCollector:
         return found()
 
 
-class TorqueCollector:
+class TorqueCollector(Collector):
     """
     Subscribes to the ``joint_torques`` stream and keeps every message received.
 
@@ -194,9 +217,7 @@ class TorqueCollector:
     """
 
     def __init__(self, node, topic: str = 'joint_torques'):
-        self.messages: list[JointTorques] = []
-        self._node = node
-        self.subscription = node.create_subscription(JointTorques, topic, self._receive, STREAM)
+        super().__init__(node, JointTorques, topic, STREAM, self._receive)
 
     def _receive(self, message: JointTorques) -> None:
         self.messages.append(message)

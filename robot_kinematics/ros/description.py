@@ -103,47 +103,55 @@ def describe_model(model: ThreeLinkArm | ChainInertia) -> str:
 
 
 def follow(node, use, read=three_link_arm, first=ThreeLinkArm(),
-           describe=describe_three_link_arm) -> None:
+           describe=describe_three_link_arm) -> 'Follower':
+    """Subscribe ``node`` to ``robot_description`` through a :class:`Follower`."""
+    return Follower(node, use, read, first, describe)
+
+
+class Follower:
     """
     Call ``use(model)`` with the model ``read(node, text)`` of each new description that differs.
 
     The description arrives serialized, so that an oversized one is refused unread and the
     twin of a transient-local publication (both subscriptions get it) is dropped before it
     is converted. ``read`` raises ValueError for a description it refuses (logged as a
-    warning); no failure, of reading or of ``use``, ends the node: it keeps the model it has,
-    ``first`` until a description is taken.
+    warning); no failure, of reading or of ``use``, ends the node: it keeps the model it has
+    (``current``), ``first`` until a description is taken.
     """
-    current, seen = [first], deque(maxlen=32)
-    logger = node.get_logger()
 
-    def on_description(data: bytes, info) -> None:
+    def __init__(self, node, use, read, first, describe):
+        self._node, self._use, self._read, self._describe = node, use, read, describe
+        self.current = first
+        self._seen = deque(maxlen=32)  # (source timestamp, sequence number) of recent ones
+        # Transient local for robot_state_publisher's latched description, volatile for a
+        # plain publisher (ros2 topic pub): the same two as dynamics_node's trajectory input.
+        for qos in (LATCHED, VOLATILE):
+            node.create_subscription(String, TOPIC, runner.with_message_info(self._receive),
+                                     qos, event_callbacks=QUIET_SUBSCRIPTION, raw=True)
+
+    def _receive(self, data: bytes, info) -> None:
         identity = (info['source_timestamp'], info['publication_sequence_number'])
-        if identity in seen:
+        if identity in self._seen:
             return  # the same publication through the other subscription
-        seen.append(identity)
+        self._seen.append(identity)
+        logger = self._node.get_logger()
         try:
             if len(data) > MAX_DESCRIPTION_BYTES:
                 raise ValueError(f'it has {len(data)} serialized bytes, more than '
                                  f'{MAX_DESCRIPTION_BYTES}')
-            model = read(node, deserialize_message(data, String).data)
+            model = self._read(self._node, deserialize_message(data, String).data)
         except ValueError as error:
             logger.warning(f'refused a robot_description: '
                            f'{shorten(str(error), runner.LOG_LENGTH)}')
             return
         except Exception as error:
-            runner.log_failure(node, 'reading a robot_description', error)
+            runner.log_failure(self._node, 'reading a robot_description', error)
             return
-        if model == current[0]:
+        if model == self.current:
             return
-        current[0] = model
-        logger.info(f'robot_description: {shorten(describe(model), runner.LOG_LENGTH)}')
+        self.current = model
+        logger.info(f'robot_description: {shorten(self._describe(model), runner.LOG_LENGTH)}')
         try:
-            use(model)
+            self._use(model)
         except Exception as error:
-            runner.log_failure(node, 'taking the new robot_description', error)
-
-    # Transient local for robot_state_publisher's latched description, volatile for a plain
-    # publisher (ros2 topic pub): the same two as dynamics_node's trajectory input.
-    for qos in (LATCHED, VOLATILE):
-        node.create_subscription(String, TOPIC, runner.with_message_info(on_description), qos,
-                                 event_callbacks=QUIET_SUBSCRIPTION, raw=True)
+            runner.log_failure(self._node, 'taking the new robot_description', error)

@@ -78,7 +78,7 @@ def manage(node, specs: dict, build, apply):
             raise ValueError(str(error).removesuffix(f': {name}')) from None
     values = current_values(node, specs)
     built = build(values)
-    _guard(node, specs, build, apply, values)
+    _GUARDS[node] = _Guard(node, specs, build, apply, values)
     return built
 
 
@@ -91,47 +91,52 @@ def _plain(value):
     return tuple(value) if isinstance(value, (list, tuple, array)) else value
 
 
-def _guard(node, specs: dict, build, apply, built_from: dict) -> None:
+class _Guard:
     """
     Validate changes to ``specs`` with ``build`` and hand what it built to ``apply``.
 
-    ``built_from`` holds the values the node's current state was built from.
+    ``applied`` holds the values the node's current state was built from,
+    ``candidate`` what the last accepted change built (with its values), and
+    ``pending`` that candidate once the change is set, until the flush applies it.
     """
-    state = {'applied': dict(built_from), 'candidate': None, 'pending': None}
 
-    def validate(parameters):
-        values = current_values(node, specs)
-        values.update({p.name: _plain(p.value) for p in parameters if p.name in specs})
+    def __init__(self, node, specs: dict, build, apply, built_from: dict):
+        self._node, self._specs, self._build, self._apply = node, specs, build, apply
+        self.applied, self.candidate, self.pending = dict(built_from), None, None
+        # A steady clock, so that the flush also runs while a simulated /clock stands still.
+        self._timer = node.create_timer(0.0, self.flush,
+                                        clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self._timer.cancel()
+        node.add_on_set_parameters_callback(self._validate)
+        node.add_post_set_parameters_callback(self._schedule)
+
+    def _validate(self, changed) -> SetParametersResult:
+        values = current_values(self._node, self._specs)
+        values.update({p.name: _plain(p.value) for p in changed if p.name in self._specs})
         try:
-            built = build(values)
+            built = self._build(values)
         except Exception as error:  # any failure to build rejects the change; the node lives on
             reason = shorten(str(error), 300)
-            node.get_logger().warning(f'rejected parameters: {reason}')
+            self._node.get_logger().warning(f'rejected parameters: {reason}')
             return SetParametersResult(successful=False, reason=reason)
-        state['candidate'] = (values, built)
+        self.candidate = (values, built)
         return SetParametersResult(successful=True)
 
-    def schedule(_parameters):
-        state['pending'] = state['candidate']
-        flush_timer.reset()
+    def _schedule(self, _changed) -> None:
+        self.pending = self.candidate
+        self._timer.reset()
 
-    def flush():
-        flush_timer.cancel()
-        pending, state['pending'] = state['pending'], None
-        if pending is not None and pending[0] != state['applied']:
-            state['applied'] = pending[0]
-            apply(pending[1])
-
-    # A steady clock, so that the flush also runs while a simulated /clock stands still.
-    flush_timer = node.create_timer(0.0, flush, clock=Clock(clock_type=ClockType.STEADY_TIME))
-    flush_timer.cancel()
-    _SETTLE[node] = flush
-    node.add_on_set_parameters_callback(validate)
-    node.add_post_set_parameters_callback(schedule)
+    def flush(self) -> None:
+        """Apply the pending change, if any and if it differs from what is applied."""
+        self._timer.cancel()
+        pending, self.pending = self.pending, None
+        if pending is not None and pending[0] != self.applied:
+            self.applied = pending[0]
+            self._apply(pending[1])
 
 
-_SETTLE = weakref.WeakKeyDictionary()
-"""Each managed node's flush of accepted changes not yet applied."""
+_GUARDS = weakref.WeakKeyDictionary()
+"""Each managed node's guard of its parameters."""
 
 
 def settle(node) -> None:
@@ -142,9 +147,9 @@ def settle(node) -> None:
     call (validated one by one) rebuild once; a request that arrives before that timer
     runs (on a busy executor) must still see the change its caller has been told took.
     """
-    flush = _SETTLE.get(node)
-    if flush is not None:
-        flush()
+    guard = _GUARDS.get(node)
+    if guard is not None:
+        guard.flush()
 
 
 def floats(values, name: str, count: int) -> tuple[float, ...]:

@@ -94,28 +94,35 @@ NAMESAKE_CHECK_PERIOD = 2.0
 """Seconds between two looks at the ROS graph for another node of the same name."""
 
 
-def watch_namesakes(node) -> None:
+def watch_namesakes(node) -> 'NamesakeWatch':
+    """Warn while another node with ``node``'s fully qualified name is up."""
+    return NamesakeWatch(node)
+
+
+class NamesakeWatch:
     """
-    Warn while another node with ``node``'s fully qualified name is up.
+    Look for another node of ``node``'s fully qualified name now and then; warn once it appears.
 
     Two nodes of one name answer the same services and publish the same
     topics, so every message arrives twice; ROS 2 does not refuse them.
     """
-    state = {'warned': False}
 
-    def look():
-        name, namespace = node.get_name(), node.get_namespace()
-        count = sum(1 for found in node.get_node_names_and_namespaces()
+    def __init__(self, node):
+        self._node, self.warned = node, False
+        node.create_timer(NAMESAKE_CHECK_PERIOD, self._look,
+                          clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+    def _look(self) -> None:
+        name, namespace = self._node.get_name(), self._node.get_namespace()
+        count = sum(1 for found in self._node.get_node_names_and_namespaces()
                     if found == (name, namespace))
-        if count > 1 and not state['warned']:
+        if count > 1 and not self.warned:
             full = namespace.rstrip('/') + '/' + name
-            node.get_logger().warning(
+            self._node.get_logger().warning(
                 f'{count} nodes named {full} are running: each publishes the same topics and '
                 f'serves the same services, so subscribers get every message {count} times; '
                 f'remap one (-r __node:=other_name or -r __ns:=/other)')
-        state['warned'] = count > 1
-
-    node.create_timer(NAMESAKE_CHECK_PERIOD, look, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self.warned = count > 1
 
 
 def release_memory() -> None:
