@@ -25,7 +25,7 @@ import pinocchio  # noqa: E402
 from robot_kinematics import paper  # noqa: E402
 from robot_kinematics.core.dh import forward_kinematics  # noqa: E402
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES  # noqa: E402
-from robot_kinematics.core.ik6 import solve_ik  # noqa: E402
+from robot_kinematics.core.ik import solve_ik  # noqa: E402
 from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm  # noqa: E402
 from robot_kinematics.core.urdf import three_link_urdf  # noqa: E402
 

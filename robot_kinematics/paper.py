@@ -12,7 +12,8 @@ import numpy as np
 
 from robot_kinematics.core.dh import forward_kinematics
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
-from robot_kinematics.core.ik6 import IKSolutions, solve_ik
+from robot_kinematics.core.ik import solve_ik
+from robot_kinematics.core.ik_solutions import IKSolutions
 from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
 from robot_kinematics.core.trajectory import LineTrajectory, move_duration, straight_line
 

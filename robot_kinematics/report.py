@@ -11,7 +11,8 @@ import numpy as np
 
 from robot_kinematics import paper
 from robot_kinematics.core.dynamics import TERM_NAMES
-from robot_kinematics.core.ik6 import CONFIGURATIONS, IKSolutions, IKStatus
+from robot_kinematics.core.ik6 import CONFIGURATIONS
+from robot_kinematics.core.ik_solutions import IKSolutions, IKStatus
 from robot_kinematics.core.models import SixLinkArm
 
 PEAK_TERMS = tuple(TERM_NAMES) + ('total',)

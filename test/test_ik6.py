@@ -9,8 +9,9 @@ from robot_kinematics.core import ik6
 from robot_kinematics.core.angles import wrap_to_pi
 from robot_kinematics.core.backend import ARRAY, SCALAR
 from robot_kinematics.core.dh import forward_kinematics
-from robot_kinematics.core.ik6 import CONFIGURATIONS, IKStatus, PAPER_CONFIGURATIONS
-from robot_kinematics.core.ik6 import rank_by_seed, solve_ik
+from robot_kinematics.core.ik import solve_ik
+from robot_kinematics.core.ik6 import CONFIGURATIONS, PAPER_CONFIGURATIONS
+from robot_kinematics.core.ik_solutions import IKStatus, rank_by_seed
 from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.rotations import pose_matrices
 

@@ -18,7 +18,8 @@ import numpy as np
 
 from robot_kinematics.core.angles import wrap_to_pi
 from robot_kinematics.core.dh import forward_kinematics
-from robot_kinematics.core.ik6 import IKSolutions, LIMIT_TOLERANCE, solve_ik
+from robot_kinematics.core.ik import solve_ik
+from robot_kinematics.core.ik_solutions import IKSolutions, LIMIT_TOLERANCE
 from robot_kinematics.core.models import SixLinkArm
 
 ARM = SixLinkArm()

@@ -9,7 +9,8 @@ import pytest
 
 from robot_kinematics import paper
 from robot_kinematics.core.dh import forward_kinematics
-from robot_kinematics.core.ik6 import CONFIGURATIONS, solve_ik
+from robot_kinematics.core.ik import solve_ik
+from robot_kinematics.core.ik6 import CONFIGURATIONS
 from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.rotations import quaternions_from_matrices
 from robot_kinematics.ros import client as ros_client

@@ -5,7 +5,9 @@
 from robot_kinematics import report
 from robot_kinematics.cli import common
 from robot_kinematics.core.dh import forward_kinematics
-from robot_kinematics.core.ik6 import CONFIGURATIONS, IKStatus, rank_by_seed, solve_ik
+from robot_kinematics.core.ik import solve_ik
+from robot_kinematics.core.ik6 import CONFIGURATIONS
+from robot_kinematics.core.ik_solutions import IKStatus, rank_by_seed
 from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.rotations import pose_matrices
 

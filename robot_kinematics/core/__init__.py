@@ -13,8 +13,9 @@ from robot_kinematics.core.dh import DHChain, forward_kinematics
 from robot_kinematics.core.dynamics import gravity_torque, joint_torque_terms
 from robot_kinematics.core.dynamics import link_inertia_matrix, mass_matrix
 from robot_kinematics.core.dynamics import TERM_NAMES, TorqueTerms, velocity_coefficients
-from robot_kinematics.core.ik6 import CONFIGURATIONS, IKSolutions, IKStatus, rank_by_seed
-from robot_kinematics.core.ik6 import solve_ik
+from robot_kinematics.core.ik import solve_ik
+from robot_kinematics.core.ik6 import CONFIGURATIONS
+from robot_kinematics.core.ik_solutions import IKSolutions, IKStatus, rank_by_seed
 from robot_kinematics.core.models import SixLinkArm, ThreeLinkArm
 from robot_kinematics.core.rotations import pose_matrices, quaternions_from_matrices
 from robot_kinematics.core.trajectory import LineTrajectory, move_duration, PROFILES

@@ -26,19 +26,18 @@ symmetry about the base axis: ``(theta1 + pi, pi - theta2, -theta3,
 -theta4, pi - theta5, theta6 + pi)``.
 """
 
-from dataclasses import dataclass
-from enum import IntEnum
-import math
-
 import numpy as np
 import numpy.typing as npt
 
 from robot_kinematics.core.angles import TURN, wrap_angle, wrap_to_pi
 from robot_kinematics.core.backend import ARRAY, SCALAR
 from robot_kinematics.core.dh import compose
+from robot_kinematics.core.ik_solutions import fit_limits, IKSolutions, IKStatus
+from robot_kinematics.core.ik_solutions import not_a_transform, pose_errors, POSITION_BOUND
+from robot_kinematics.core.ik_solutions import raise_for_first, RIGIDITY_TOLERANCE, too_far
 from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.planar import two_link_angles
-from robot_kinematics.core.validation import batch, finite_array, first_bad, SampleError
+from robot_kinematics.core.validation import batch, finite_array
 
 PAPER_CONFIGURATIONS = ('front_elbow_up', 'front_elbow_down', 'back_elbow_up',
                         'back_elbow_down')
@@ -60,115 +59,19 @@ N_SOLUTIONS = len(CONFIGURATIONS)
 BLOCK_SIZE = 2048
 """Poses solved per pass, so that the work arrays stay in the CPU cache."""
 
-RIGIDITY_TOLERANCE = 1e-6
-"""Largest accepted deviation of a pose's rotation from orthonormal."""
-
-POSITION_BOUND = 1e6
-"""Largest accepted tool coordinate, m: far beyond any reach, and it keeps every
-intermediate value finite."""
-
-HALF_OVER_ROOT_TWO = 0.5 / math.sqrt(2.0)
-
 NEAR_SINGULAR = 1e-3
 """A solution out of reach with the wrist point closer than this to the base axis (m), or
 ``|sin theta5|`` below it, is tried again with theta1 and the pitch of link 4 turned towards
 a reachable choice (:func:`_family`)."""
 
-LIMIT_TOLERANCE = 1e-7
-"""How far beyond a joint limit a solved angle may fall and still count as on it, rad:
-at the stretched elbow a solved angle is only accurate to about 1e-8 rad."""
 
-
-class IKStatus(IntEnum):
+def solve_six_link_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = True,
+                      seed: npt.ArrayLike | None = None, tolerance: float = 1e-9) -> IKSolutions:
     """
-    What holds for a solution; higher values win when several apply.
+    Solve the paper's arm for its eight solutions, in :data:`CONFIGURATIONS` order.
 
-    The singular codes are flags: such a solution still reproduces the pose and
-    is valid (one representative of a continuum). ``JOINT_LIMIT`` and
-    ``OUT_OF_REACH`` make it invalid.
+    Parameters, returns and errors as :func:`robot_kinematics.core.ik.solve_ik`.
     """
-
-    OK = 0
-    ELBOW_SINGULAR = 1
-    WRIST_SINGULAR = 2
-    SHOULDER_SINGULAR = 3
-    JOINT_LIMIT = 4
-    OUT_OF_REACH = 5
-
-
-@dataclass(frozen=True)
-class IKSolutions:
-    """
-    The eight solutions for each pose.
-
-    Attributes
-    ----------
-    q : numpy.ndarray, shape (..., 8, 6)
-        Joint angles, rad, in the order of :data:`CONFIGURATIONS`.
-    status : numpy.ndarray of int8, shape (..., 8)
-        :class:`IKStatus` of each solution.
-    position_error : numpy.ndarray, shape (..., 8)
-        Distance between the forward kinematics of ``q`` and the requested
-        tool position, m.
-    orientation_error : numpy.ndarray, shape (..., 8)
-        Angle of the rotation between the forward kinematics of ``q`` and the
-        requested orientation, rad.
-
-    """
-
-    q: np.ndarray
-    status: np.ndarray
-    position_error: np.ndarray
-    orientation_error: np.ndarray
-
-    @property
-    def valid(self) -> np.ndarray:
-        """Flag the solutions that reach the pose within the joint limits (singular or not)."""
-        return self.status < IKStatus.JOINT_LIMIT
-
-
-def solve_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = True,
-             seed: npt.ArrayLike | None = None, tolerance: float = 1e-9) -> IKSolutions:
-    """
-    Solve for all eight closed-form solutions of one pose or a batch of poses.
-
-    Parameters
-    ----------
-    arm : SixLinkArm or SerialChain
-        The arm's model; a 6-joint chain read from a URDF is solved by
-        :func:`~robot_kinematics.core.ik_chain.solve_chain_ik`.
-    T_base_tool : array_like, shape (4, 4) or (..., 4, 4)
-        Requested tool poses; the rotation must be orthonormal and right-handed.
-    wrap : bool
-        Wrap angles to (-pi, pi]; False keeps the raw branch values.
-    seed : array_like, shape (6,) or (..., 6), optional
-        Joint angles, rad: a limited joint takes the 2 pi-equivalent within its
-        limits nearest the seed (without one, nearest its returned angle).
-    tolerance : float
-        Singularity threshold: the wrist point closer than this to the base
-        axis (m), ``|sin theta5|`` below it, or joint 4 within half of it (m)
-        of the stretched or folded elbow's reach; more than half of it beyond
-        is out of reach. A valid solution reproduces the pose to within it
-        (m and rad).
-
-    Returns
-    -------
-    IKSolutions
-        Degenerate cases get a deterministic representative and a status, never
-        NaN: out of reach, the nearest stretched or folded elbow; where an
-        angle is free (shoulder or wrist singular), the choice that puts the
-        elbow nearest a right angle, which reaches the pose whenever any does.
-
-    Raises
-    ------
-    SampleError
-        For a pose that is not a rigid transform or lies beyond
-        :data:`POSITION_BOUND`, naming the first one.
-
-    """
-    if not isinstance(arm, SixLinkArm):  # a chain read from a URDF
-        from robot_kinematics.core.ik_chain import solve_chain_ik
-        return solve_chain_ik(arm, T_base_tool, wrap, seed, tolerance)
     pose = finite_array(T_base_tool, 'T_base_tool', (4, 4))
     if seed is not None:
         seed = finite_array(seed, 'seed', (6,))
@@ -176,12 +79,12 @@ def solve_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = True,
         q, status, position_error, orientation_error = _solve_one(arm, pose, wrap, tolerance)
     else:
         pose, lead = batch(pose, 2)
-        _raise_for_first(np.abs(pose[:, :3, 3]).max(axis=1) > POSITION_BOUND, _too_far)
+        raise_for_first(np.abs(pose[:, :3, 3]).max(axis=1) > POSITION_BOUND, too_far)
         parts = [_solve_block(arm, pose[start:start + BLOCK_SIZE], wrap, tolerance)
                  for start in range(0, pose.shape[0], BLOCK_SIZE)]
         q, status, position_error, orientation_error, not_rigid = (
             np.concatenate(arrays) if len(parts) != 1 else arrays[0] for arrays in zip(*parts))
-        _raise_for_first(not_rigid, _not_a_transform)
+        raise_for_first(not_rigid, not_a_transform)
         q, status = q.reshape(lead + (N_SOLUTIONS, 6)), status.reshape(lead + (N_SOLUTIONS,))
         position_error = position_error.reshape(lead + (N_SOLUTIONS,))
         orientation_error = orientation_error.reshape(lead + (N_SOLUTIONS,))
@@ -195,23 +98,8 @@ def solve_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = True,
                                                 | (orientation_error > tolerance))
     status[missed] = IKStatus.OUT_OF_REACH
     if arm.limited_joints:
-        _fit_limits(arm, q, status, seed)
+        fit_limits(arm, q, status, seed)
     return IKSolutions(q, status, position_error, orientation_error)
-
-
-def _raise_for_first(bad: np.ndarray, error) -> None:
-    index = first_bad(bad)
-    if index is not None:
-        raise error(index)
-
-
-def _not_a_transform(index: int) -> SampleError:
-    return SampleError(index, f'pose {index} is not a rigid transform: its rotation must be '
-                       f'orthonormal and right-handed and its last row [0 0 0 1]')
-
-
-def _too_far(index: int) -> SampleError:
-    return SampleError(index, f'pose {index} has a coordinate beyond {POSITION_BOUND:g} m')
 
 
 def _solve_one(arm: SixLinkArm, pose: np.ndarray, wrap, tolerance):
@@ -219,9 +107,9 @@ def _solve_one(arm: SixLinkArm, pose: np.ndarray, wrap, tolerance):
     entries = pose.ravel().tolist()
     columns = [entries[i::4][:3] for i in range(4)] + [entries[12:]]
     if max(abs(entries[3]), abs(entries[7]), abs(entries[11])) > POSITION_BOUND:
-        raise _too_far(0)
+        raise too_far(0)
     if _not_rigid(*columns):
-        raise _not_a_transform(0)
+        raise not_a_transform(0)
     solutions, status = _eight_solutions(arm, *columns[0:4:2], columns[3], tolerance, SCALAR)
     if wrap:
         solutions = [[wrap_angle(angle) for angle in row] for row in solutions]
@@ -455,77 +343,6 @@ def _mirrored(q):
     return [q[0] + np.pi, np.pi - q[1], -q[2], -q[3], np.pi - q[4], q[5] + np.pi]
 
 
-def _fit_limits(arm: SixLinkArm, q: np.ndarray, status: np.ndarray, seed) -> None:
-    r"""
-    Move each limited joint to a 2 pi-equivalent within its limits, in place.
-
-    A revolute joint's angle ``q`` is within ``[low, high]`` when some
-    ``q + 2 pi k`` is, up to :data:`LIMIT_TOLERANCE` (``epsilon``, the
-    rounding of a solved angle); ``k`` is the one nearest the seed (or ``q``
-    itself). The angle is returned as solved (not clipped, which would move the
-    tool by up to ``l epsilon``):
-
-    .. math:: k = \mathrm{clip}(\mathrm{round}((q_{ref} - q) / 2\pi),
-              \lceil (low - \epsilon - q) / 2\pi \rceil,
-              \lfloor (high + \epsilon - q) / 2\pi \rfloor)
-
-    Solutions with no such ``k`` for some joint get :attr:`IKStatus.JOINT_LIMIT`.
-    """
-    beyond_limits = np.zeros(status.shape, dtype=bool)
-    for k, low, high in arm.limited_joints:
-        angle = q[..., k]
-        reference = angle if seed is None else seed[..., None, k]
-        fewest = np.ceil((low - LIMIT_TOLERANCE - angle) / TURN)
-        most = np.floor((high + LIMIT_TOLERANCE - angle) / TURN)
-        turns = np.clip(np.round((reference - angle) / TURN), fewest, most)
-        within = fewest <= most
-        q[..., k] = angle + TURN * np.where(within, turns, 0.0)
-        beyond_limits |= ~within
-    np.maximum(status, IKStatus.JOINT_LIMIT * beyond_limits, out=status, casting='unsafe')
-
-
 def _residuals(arm: SixLinkArm, q, goal, xp):
     """Measure position (m) and rotation angle (rad) errors of the FK of ``q``."""
     return pose_errors(compose(arm.chain, q, xp), goal, xp)
-
-
-def pose_errors(columns, goal, xp):
-    """
-    Measure position (m) and rotation angle (rad) by which a pose misses another.
-
-    Both are ``n, o, a, p`` columns, component by component. The angle uses
-    ``||R_fk - R||_F = 2 sqrt(2) sin(angle / 2)``, accurate near zero.
-    """
-    (nx, ny, nz), (ox, oy, oz), (ax, ay, az), (px, py, pz) = columns
-    (gnx, gny, gnz), (gox, goy, goz), (gax, gay, gaz), (gpx, gpy, gpz) = goal
-    position_sq = (px - gpx) ** 2 + (py - gpy) ** 2 + (pz - gpz) ** 2
-    chord_sq = ((nx - gnx) ** 2 + (ny - gny) ** 2 + (nz - gnz) ** 2
-                + (ox - gox) ** 2 + (oy - goy) ** 2 + (oz - goz) ** 2
-                + (ax - gax) ** 2 + (ay - gay) ** 2 + (az - gaz) ** 2)
-    half_chord = xp.minimum(xp.sqrt(chord_sq) * HALF_OVER_ROOT_TWO, 1.0)
-    return xp.sqrt(position_sq), 2.0 * xp.asin(half_chord)
-
-
-def rank_by_seed(solutions: IKSolutions, seed: npt.ArrayLike) -> np.ndarray:
-    """
-    Order solution indices by closeness to a seed configuration.
-
-    Valid solutions come first, each group ordered by the Euclidean norm of
-    the wrapped joint-angle difference ``wrap(q - seed)``.
-
-    Parameters
-    ----------
-    solutions : IKSolutions
-        What :func:`solve_ik` returned.
-    seed : array_like, shape (6,) or broadcastable to ``solutions.q[..., 0, :]``
-        Joint angles, rad.
-
-    Returns
-    -------
-    numpy.ndarray of int, shape (..., 8)
-
-    """
-    seed = finite_array(seed, 'seed', (6,))
-    distance = np.linalg.norm(wrap_to_pi(solutions.q - seed[..., None, :]), axis=-1)
-    # Invalid solutions sort after every valid one; distances are at most 2 pi sqrt(6).
-    return np.argsort(distance + 100.0 * ~solutions.valid, axis=-1, kind='stable')

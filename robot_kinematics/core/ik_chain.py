@@ -45,13 +45,13 @@ from robot_kinematics.core.backend import ARRAY
 from robot_kinematics.core.chain import chain_forward_kinematics, compose_chain, FEW
 from robot_kinematics.core.chain import rotations_about, SerialChain
 from robot_kinematics.core.dh import forward_kinematics
-from robot_kinematics.core.ik6 import _fit_limits, _not_a_transform, _raise_for_first
-from robot_kinematics.core.ik6 import _too_far, CONFIGURATIONS, IKSolutions, IKStatus
-from robot_kinematics.core.ik6 import pose_errors, POSITION_BOUND
-from robot_kinematics.core.ik6 import RIGIDITY_TOLERANCE, solve_ik
+from robot_kinematics.core.ik6 import CONFIGURATIONS, solve_six_link_ik
 from robot_kinematics.core.ik_parts import GEOMETRY_TOLERANCE, meeting_point, normal_to, parallel
 from robot_kinematics.core.ik_parts import polish, rotate, targets, turn
 from robot_kinematics.core.ik_search import solve_by_search
+from robot_kinematics.core.ik_solutions import fit_limits, IKSolutions, IKStatus
+from robot_kinematics.core.ik_solutions import not_a_transform, pose_errors, POSITION_BOUND
+from robot_kinematics.core.ik_solutions import raise_for_first, RIGIDITY_TOLERANCE, too_far
 from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.subproblems import cross, rotation_between, rotations_to_distance
 from robot_kinematics.core.subproblems import rotations_to_height
@@ -121,7 +121,7 @@ def solve_chain_ik(chain: SerialChain, T_base_tip: npt.ArrayLike, wrap: bool = T
     """
     Solve all solutions of a 6R chain for one pose or a batch.
 
-    Parameters and returns as :func:`robot_kinematics.core.ik6.solve_ik`, with
+    Parameters and returns as :func:`robot_kinematics.core.ik.solve_ik`, with
     eight solutions a pose for the closed forms and 16 for the search (its
     unused slots flagged ``OUT_OF_REACH``), in the order of
     :attr:`Geometry.configurations`. A status
@@ -136,7 +136,7 @@ def solve_chain_ik(chain: SerialChain, T_base_tip: npt.ArrayLike, wrap: bool = T
     """
     paper_arm = as_paper_arm(chain)
     if paper_arm is not None:  # the paper's solver: its order, its four first
-        return solve_ik(paper_arm, T_base_tip, wrap, seed, tolerance)
+        return solve_six_link_ik(paper_arm, T_base_tip, wrap, seed, tolerance)
     geometry = classify(chain)
     if not geometry.solvable:
         raise ValueError(f'no IK method for this chain: {geometry.name} (parallel axes '
@@ -180,7 +180,7 @@ def solve_chain_ik(chain: SerialChain, T_base_tip: npt.ArrayLike, wrap: bool = T
     q = q.reshape(shape + (6,))
     status = status.reshape(shape)
     if chain.limited_joints:
-        _fit_limits(chain, q, status, seed)
+        fit_limits(chain, q, status, seed)
     return IKSolutions(q, status, position_error.reshape(shape), orientation_error.reshape(shape))
 
 
@@ -267,8 +267,8 @@ def _check_poses(poses: np.ndarray) -> None:
     deviation = np.abs(rotation @ np.swapaxes(rotation, -1, -2) - np.eye(3)).max(axis=(-2, -1))
     bad = ((deviation > RIGIDITY_TOLERANCE) | (np.linalg.det(rotation) < 0.0)
            | (np.abs(poses[:, 3] - [0.0, 0.0, 0.0, 1.0]).max(axis=-1) > 0.0))
-    _raise_for_first(bad, _not_a_transform)
-    _raise_for_first(np.abs(poses[:, :3, 3]).max(axis=-1) > POSITION_BOUND, _too_far)
+    raise_for_first(bad, not_a_transform)
+    raise_for_first(np.abs(poses[:, :3, 3]).max(axis=-1) > POSITION_BOUND, too_far)
 
 
 def _status(shoulder, elbow, wrist):

@@ -38,9 +38,9 @@ import numpy as np
 
 from robot_kinematics.core.angles import wrap_to_pi
 from robot_kinematics.core.chain import chain_forward_kinematics, rotations_about, SerialChain
-from robot_kinematics.core.ik6 import IKStatus
 from robot_kinematics.core.ik_parts import meeting_point, normal_to, polish, rotate
 from robot_kinematics.core.ik_parts import singular_newton, targets, turn
+from robot_kinematics.core.ik_solutions import IKStatus
 from robot_kinematics.core.subproblems import rotation_between, rotations_to_distance
 from robot_kinematics.core.subproblems import rotations_to_height
 

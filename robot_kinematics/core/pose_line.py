@@ -28,7 +28,8 @@ import numpy.typing as npt
 from robot_kinematics.core.angles import wrap_to_pi
 from robot_kinematics.core.chain import chain_forward_kinematics, chain_jacobian
 from robot_kinematics.core.chain import rotations_about, SerialChain, tip_acceleration
-from robot_kinematics.core.ik6 import IKStatus, solve_ik
+from robot_kinematics.core.ik import solve_ik
+from robot_kinematics.core.ik_solutions import IKStatus
 from robot_kinematics.core.trajectory import MAX_SAMPLES, sampled_profile
 from robot_kinematics.core.validation import finite_array, SampleError
 

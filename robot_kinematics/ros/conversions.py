@@ -15,7 +15,8 @@ from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 import numpy as np
 from robot_kinematics.core.dynamics import TERM_NAMES, TorqueTerms
-from robot_kinematics.core.ik6 import CONFIGURATIONS, IKStatus
+from robot_kinematics.core.ik6 import CONFIGURATIONS
+from robot_kinematics.core.ik_solutions import IKStatus
 from robot_kinematics.core.pose_line import PoseLine
 from robot_kinematics.core.rotations import pose_matrices, quaternions_from_matrices
 from robot_kinematics.core.state_estimator import NANOSECONDS

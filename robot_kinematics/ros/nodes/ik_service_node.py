@@ -21,7 +21,9 @@ import math
 from rclpy.node import Node
 from robot_kinematics.core import ik_chain
 from robot_kinematics.core.chain import SerialChain
-from robot_kinematics.core.ik6 import CONFIGURATIONS, rank_by_seed, solve_ik
+from robot_kinematics.core.ik import solve_ik
+from robot_kinematics.core.ik6 import CONFIGURATIONS
+from robot_kinematics.core.ik_solutions import rank_by_seed
 from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.urdf_chain import chain_from_urdf
 from robot_kinematics.core.validation import preview, shorten

@@ -1,0 +1,60 @@
+# Copyright 2026 The robot_kinematics authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Every IK solution of a 6-joint arm: the paper's arm by its procedure, a URDF chain by its axes.
+
+Units: m, rad; poses are ``T_base_tool``.
+"""
+
+import numpy.typing as npt
+
+from robot_kinematics.core.ik6 import solve_six_link_ik
+from robot_kinematics.core.ik_chain import solve_chain_ik
+from robot_kinematics.core.ik_solutions import IKSolutions
+from robot_kinematics.core.models import SixLinkArm
+
+
+def solve_ik(arm, T_base_tool: npt.ArrayLike, wrap: bool = True,
+             seed: npt.ArrayLike | None = None, tolerance: float = 1e-9) -> IKSolutions:
+    """
+    Solve for every solution of one pose or a batch of poses.
+
+    Parameters
+    ----------
+    arm : SixLinkArm or SerialChain
+        The paper's arm (eight solutions, :data:`~robot_kinematics.core.ik6.CONFIGURATIONS`)
+        or a 6-joint chain read from a URDF (the method and order of
+        :mod:`robot_kinematics.core.ik_chain`).
+    T_base_tool : array_like, shape (4, 4) or (..., 4, 4)
+        Requested tool poses; the rotation must be orthonormal and right-handed.
+    wrap : bool
+        Wrap angles to (-pi, pi]; False keeps the raw branch values.
+    seed : array_like, shape (6,) or (..., 6), optional
+        Joint angles, rad: a limited joint takes the 2 pi-equivalent within its
+        limits nearest the seed (without one, nearest its returned angle).
+    tolerance : float
+        Singularity threshold: the wrist point closer than this to the base
+        axis (m), ``|sin theta5|`` below it, or joint 4 within half of it (m)
+        of the stretched or folded elbow's reach; more than half of it beyond
+        is out of reach. A valid solution reproduces the pose to within it
+        (m and rad).
+
+    Returns
+    -------
+    IKSolutions
+        Degenerate cases get a deterministic representative and a status, never
+        NaN: out of reach, the nearest stretched or folded elbow; where an
+        angle is free (shoulder or wrist singular), the choice that puts the
+        elbow nearest a right angle, which reaches the pose whenever any does.
+
+    Raises
+    ------
+    SampleError
+        For a pose that is not a rigid transform or lies beyond
+        :data:`~robot_kinematics.core.ik_solutions.POSITION_BOUND`, naming the first one.
+    ValueError
+        For a chain whose axes fit no method of :mod:`robot_kinematics.core.ik_chain`.
+
+    """
+    solver = solve_six_link_ik if isinstance(arm, SixLinkArm) else solve_chain_ik
+    return solver(arm, T_base_tool, wrap, seed, tolerance)
