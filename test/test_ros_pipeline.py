@@ -7,6 +7,8 @@ Every test publishes or asks for what it checks and identifies it by its own
 stamp, so each passes alone and in any order.
 """
 
+import contextlib
+
 from builtin_interfaces.msg import Duration
 import numpy as np
 import pytest
@@ -49,13 +51,19 @@ def profiles(client_node):
     return ros_client.ProfileCollector(client_node)
 
 
+@contextlib.contextmanager
+def every_trajectory(node):
+    """Collect every trajectory_node publication from now on (the latched one first)."""
+    with Collector(node, JointTrajectory, 'joint_trajectory', EVERY_MOVE) as every:
+        ros_client.wait_until(node, lambda: every.messages, TIMEOUT, 'the latched trajectory')
+        yield every.messages
+
+
 @pytest.fixture
 def trajectories(client_node, pipeline):
     """Every trajectory_node publication from now on (the latched one first)."""
-    with Collector(client_node, JointTrajectory, 'joint_trajectory', EVERY_MOVE) as every:
-        ros_client.wait_until(client_node, lambda: every.messages, TIMEOUT,
-                              'the latched trajectory')
-        yield every.messages
+    with every_trajectory(client_node) as received:
+        yield received
 
 
 @pytest.fixture

@@ -26,6 +26,7 @@ it as payload (so do bodies beyond the tip, on the last body).
 """
 
 from dataclasses import dataclass
+from functools import cached_property
 import math
 
 import numpy as np
@@ -84,6 +85,36 @@ class ChainInertia:
         """Name the chain's joints, in chain order."""
         return self.chain.joint_names
 
+    @cached_property
+    def arrays(self) -> 'BodyArrays':
+        """Give the constants of the Newton-Euler pass as arrays, made once."""
+        origins = self.chain.origin_matrices
+        axes = np.array(self.chain.axes)
+        return BodyArrays(axes, origins[:, :3, :3], _skew(origins[:, :3, 3]),
+                          _skew(np.array(self.centres)), _skew(axes), np.array(self.masses),
+                          np.swapaxes(np.array(self.inertias).reshape(-1, 3, 3), -1, -2),
+                          np.array(self.gravity))
+
+
+@dataclass(frozen=True)
+class BodyArrays:
+    """
+    A :class:`ChainInertia` as the arrays its Newton-Euler pass multiplies.
+
+    ``by_*`` are cross-product matrices (``a x v = a [v]_x``, row vectors) of
+    each origin's offset, body centre and axis; ``inertias_t`` are transposed.
+    Shapes (n, 3), (n, 3, 3) and, for ``masses``, (n,); ``gravity`` (3,).
+    """
+
+    axes: np.ndarray
+    links: np.ndarray
+    by_offset: np.ndarray
+    by_centre: np.ndarray
+    by_axis: np.ndarray
+    masses: np.ndarray
+    inertias_t: np.ndarray
+    gravity: np.ndarray
+
 
 def _rnea(model: ChainInertia, q, qd, qdd, gravity_on):
     """
@@ -91,44 +122,49 @@ def _rnea(model: ChainInertia, q, qd, qdd, gravity_on):
 
     The bodies' velocities and accelerations run outwards in each body's frame,
     the forces back inwards; joint i's torque is its axis' share of the moment.
+    A cross product with a constant vector ``c`` is the product with its matrix,
+    ``a x c = a [c]_x`` (row vectors).
     """
-    chain = model.chain
-    n, count = chain.n_joints, len(q)
-    axes = np.array(chain.axes)
-    origins = chain.origin_matrices
-    rotations = np.einsum('iab,kibc->kiac', origins[:, :3, :3], rotations_about(axes, q))
-    offsets = origins[:, :3, 3]
-    masses = np.array(model.masses)
-    centres = np.array(model.centres)
-    inertias = np.array(model.inertias).reshape(n, 3, 3)
+    n, count = model.chain.n_joints, len(q)
+    bodies = model.arrays
+    axes, offsets, by_centre, by_axis = (bodies.axes, bodies.by_offset, bodies.by_centre,
+                                         bodies.by_axis)
+    masses, inertias_t = bodies.masses, bodies.inertias_t
+    rotations = np.einsum('iab,kibc->kiac', bodies.links, rotations_about(axes, q))
     omega = np.zeros((count, 3))
     alpha = np.zeros((count, 3))
-    linear = np.where(gravity_on[:, None], -np.array(model.gravity), 0.0)
+    linear = np.where(gravity_on[:, None], -bodies.gravity, 0.0)
     forces, moments = [], []
     for i in range(n):
-        into = np.swapaxes(rotations[:, i], -1, -2)  # base-ward frame to frame i
-        spin = axes[i] * qd[:, i, None]
-        linear = np.einsum('kab,kb->ka', into, linear + cross(alpha, offsets[i])
-                           + cross(omega, cross(omega, offsets[i])))
-        omega_in = np.einsum('kab,kb->ka', into, omega)
-        alpha = (np.einsum('kab,kb->ka', into, alpha) + cross(omega_in, spin)
+        into = rotations[:, i]  # frame i in the base-ward frame: its transpose takes vectors in
+        step = linear + alpha @ offsets[i] + cross(omega, omega @ offsets[i])
+        linear = np.einsum('kba,kb->ka', into, step)
+        omega_in = np.einsum('kba,kb->ka', into, omega)
+        alpha = (np.einsum('kba,kb->ka', into, alpha) + (omega_in @ by_axis[i]) * qd[:, i, None]
                  + axes[i] * qdd[:, i, None])
-        omega = omega_in + spin
-        centre_acceleration = (linear + cross(alpha, centres[i])
-                               + cross(omega, cross(omega, centres[i])))
+        omega = omega_in + axes[i] * qd[:, i, None]
+        centre_acceleration = linear + alpha @ by_centre[i] + cross(omega, omega @ by_centre[i])
         forces.append(masses[i] * centre_acceleration)
-        moments.append(alpha @ inertias[i].T + cross(omega, omega @ inertias[i].T))
+        moments.append(alpha @ inertias_t[i] + cross(omega, omega @ inertias_t[i]))
     torque = np.empty((count, n))
     force, moment = np.zeros((count, 3)), np.zeros((count, 3))
     for i in reversed(range(n)):
         if i + 1 < n:
             outward = rotations[:, i + 1]
             force = np.einsum('kab,kb->ka', outward, force)
-            moment = np.einsum('kab,kb->ka', outward, moment) + cross(offsets[i + 1], force)
-        moment = moment + moments[i] + cross(centres[i], forces[i])
+            moment = np.einsum('kab,kb->ka', outward, moment) - force @ offsets[i + 1]
+        moment = moment + moments[i] - forces[i] @ by_centre[i]
         force = force + forces[i]
         torque[:, i] = moment @ axes[i]
     return torque
+
+
+def _skew(vectors: np.ndarray) -> np.ndarray:
+    """``[v]_x`` (..., 3, 3) of vectors (..., 3): ``a [v]_x = a x v`` for a row vector ``a``."""
+    x, y, z = np.moveaxis(vectors, -1, 0)
+    zero = np.zeros_like(x)
+    return np.stack([np.stack([zero, -z, y], -1), np.stack([z, zero, -x], -1),
+                     np.stack([-y, x, zero], -1)], -2)
 
 
 def chain_torque_terms(model: ChainInertia, q: npt.ArrayLike, qd: npt.ArrayLike,

@@ -37,9 +37,10 @@ def _dot(a, b):
 def cross(a, b) -> np.ndarray:
     """Take ``a x b`` over the last axis (``numpy.cross`` costs 3x as much on small arrays)."""
     a, b = np.asarray(a), np.asarray(b)
-    return np.stack([a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1],
-                     a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
-                     a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]], -1)
+    product = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    for i, (j, k) in enumerate(((1, 2), (2, 0), (0, 1))):
+        np.subtract(a[..., j] * b[..., k], a[..., k] * b[..., j], out=product[..., i])
+    return product
 
 
 def rotation_between(k, p, q) -> tuple[np.ndarray, np.ndarray]:
