@@ -104,8 +104,15 @@ def test_every_term_equals_pinocchios_split(name, seed, rng):
                                    pin_mass @ qdd[k] - np.diag(pin_mass) * qdd[k], rtol=0,
                                    atol=1e-9)
         # Pinocchio's rnea adds the armature times qdd, as the actuator term does.
-        np.testing.assert_allclose(terms.total[k], pinocchio.rnea(pin_model, data, pq, qd[k],
-                                                                  qdd[k]), rtol=0, atol=1e-9)
+        total = pinocchio.rnea(pin_model, data, pq, qd[k], qdd[k])
+        np.testing.assert_allclose(terms.total[k], total, rtol=0, atol=1e-9)
+        if k < 100:  # one state alone takes the one-pass path (below ONE_PASS_BELOW)
+            one = chain_torque_terms(model, q[k:k + 1], qd[k:k + 1], qdd[k:k + 1])
+            for got, expected in ((one.gravity, gravity), (one.centripetal, centripetal),
+                                  (one.coriolis, velocity - centripetal), (one.total, total),
+                                  (one.coupling_inertia,
+                                   pin_mass @ qdd[k] - np.diag(pin_mass) * qdd[k])):
+                np.testing.assert_allclose(got[0], expected, rtol=0, atol=1e-9)
 
 
 PUMA_560 = ROOT / 'urdf' / 'robots' / 'puma560.urdf'

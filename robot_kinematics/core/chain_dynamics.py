@@ -14,11 +14,13 @@ the rotor inertias reflected to the joints, joint i's torque is
            + g_i
 
 (effective, coupling and actuator inertia, centripetal, Coriolis, gravity).
-Every part comes from one recursive Newton-Euler pass (``rnea``) over a batch
+Every part comes from recursive Newton-Euler passes (``rnea``) over a batch
 of cases: ``g = rnea(q, 0, 0)``; column j of ``M`` is ``rnea(q, 0, e_j)``
-without gravity; the centripetal part is ``sum_j rnea(q, qd_j e_j, 0)``
-without gravity; the Coriolis part is ``rnea(q, qd, 0)`` without gravity less
-the centripetal part. Vectorised over samples and cases at once.
+without gravity (these n + 1 static cases skip every velocity term); the
+centripetal part is ``sum_j rnea(q, qd_j e_j, 0)`` without gravity; the
+Coriolis part is ``rnea(q, qd, 0)`` without gravity less the centripetal part.
+Vectorised over samples and cases at once; the joint frames are made once a
+sample.
 
 Body ``i`` is the child link of joint ``i`` with everything fixed to it: links
 on fixed joints, and links beyond joints off the chain, held at zero, ride on
@@ -40,7 +42,7 @@ from robot_kinematics.core.subproblems import cross
 from robot_kinematics.core.validation import rows
 
 BLOCK_SIZE = 4096
-"""Samples per pass (each carries 2n + 2 cases)."""
+"""Samples per pass (each carries 2n + 2 cases, in two passes)."""
 
 
 @dataclass(frozen=True)
@@ -116,47 +118,65 @@ class BodyArrays:
     gravity: np.ndarray
 
 
-def _rnea(model: ChainInertia, q, qd, qdd, gravity_on):
+def _rnea(model: ChainInertia, rotations, qd=None, qdd=None, gravity=None):
     """
-    Inverse dynamics of rows of ``q, qd, qdd`` (K, n), gravity where ``gravity_on`` (K,).
+    Inverse dynamics of C cases of S samples: torques (C, S, n).
 
+    ``rotations`` (S, n, 3, 3) are each joint's frame in the one before at the
+    samples' ``q`` (:func:`_joint_frames`); ``qd`` and ``qdd`` (C, S, n) or None
+    for zero, ``gravity`` (C,) flags the cases that feel it (None: none do).
     The bodies' velocities and accelerations run outwards in each body's frame,
     the forces back inwards; joint i's torque is its axis' share of the moment.
-    A cross product with a constant vector ``c`` is the product with its matrix,
+    Without ``qd`` every velocity term is left out, not computed as zero. A
+    cross product with a constant vector ``c`` is the product with its matrix,
     ``a x c = a [c]_x`` (row vectors).
     """
-    n, count = model.chain.n_joints, len(q)
     bodies = model.arrays
-    axes, offsets, by_centre, by_axis = (bodies.axes, bodies.by_offset, bodies.by_centre,
-                                         bodies.by_axis)
-    masses, inertias_t = bodies.masses, bodies.inertias_t
-    rotations = np.einsum('iab,kibc->kiac', bodies.links, rotations_about(axes, q))
-    omega = np.zeros((count, 3))
-    alpha = np.zeros((count, 3))
-    linear = np.where(gravity_on[:, None], -bodies.gravity, 0.0)
+    n = model.chain.n_joints
+    cases = len(next(x for x in (qd, qdd, gravity) if x is not None))
+    shape = (cases, rotations.shape[0], 3)
+    axes, offsets, by_centre = bodies.axes, bodies.by_offset, bodies.by_centre
+    omega, alpha = np.zeros(shape), np.zeros(shape)
+    linear = (np.zeros(shape) if gravity is None
+              else np.broadcast_to(np.where(gravity[:, None, None], -bodies.gravity, 0.0), shape))
     forces, moments = [], []
     for i in range(n):
         into = rotations[:, i]  # frame i in the base-ward frame: its transpose takes vectors in
-        step = linear + alpha @ offsets[i] + cross(omega, omega @ offsets[i])
-        linear = np.einsum('kba,kb->ka', into, step)
-        omega_in = np.einsum('kba,kb->ka', into, omega)
-        alpha = (np.einsum('kba,kb->ka', into, alpha) + (omega_in @ by_axis[i]) * qd[:, i, None]
-                 + axes[i] * qdd[:, i, None])
-        omega = omega_in + axes[i] * qd[:, i, None]
-        centre_acceleration = linear + alpha @ by_centre[i] + cross(omega, omega @ by_centre[i])
-        forces.append(masses[i] * centre_acceleration)
-        moments.append(alpha @ inertias_t[i] + cross(omega, omega @ inertias_t[i]))
-    torque = np.empty((count, n))
-    force, moment = np.zeros((count, 3)), np.zeros((count, 3))
+        step = linear + alpha @ offsets[i]
+        if qd is not None:
+            step = step + cross(omega, omega @ offsets[i])
+        linear = np.einsum('sba,csb->csa', into, step)
+        alpha = np.einsum('sba,csb->csa', into, alpha)
+        if qd is not None:
+            omega = np.einsum('sba,csb->csa', into, omega)
+            alpha = alpha + (omega @ bodies.by_axis[i]) * qd[..., i, None]
+            omega = omega + axes[i] * qd[..., i, None]
+        if qdd is not None:
+            alpha = alpha + axes[i] * qdd[..., i, None]
+        centre_acceleration = linear + alpha @ by_centre[i]
+        moment = alpha @ bodies.inertias_t[i]
+        if qd is not None:
+            centre_acceleration = centre_acceleration + cross(omega, omega @ by_centre[i])
+            moment = moment + cross(omega, omega @ bodies.inertias_t[i])
+        forces.append(bodies.masses[i] * centre_acceleration)
+        moments.append(moment)
+    torque = np.empty(shape[:2] + (n,))
+    force, moment = np.zeros(shape), np.zeros(shape)
     for i in reversed(range(n)):
         if i + 1 < n:
             outward = rotations[:, i + 1]
-            force = np.einsum('kab,kb->ka', outward, force)
-            moment = np.einsum('kab,kb->ka', outward, moment) - force @ offsets[i + 1]
+            force = np.einsum('sab,csb->csa', outward, force)
+            moment = np.einsum('sab,csb->csa', outward, moment) - force @ offsets[i + 1]
         moment = moment + moments[i] - forces[i] @ by_centre[i]
         force = force + forces[i]
-        torque[:, i] = moment @ axes[i]
+        torque[..., i] = moment @ axes[i]
     return torque
+
+
+def _joint_frames(model: ChainInertia, q: np.ndarray) -> np.ndarray:
+    """Each joint's frame in the one before, ``origin_i R(a_i, q_i)``: (S, n, 3, 3) of (S, n)."""
+    bodies = model.arrays
+    return np.einsum('iab,kibc->kiac', bodies.links, rotations_about(bodies.axes, q))
 
 
 def _skew(vectors: np.ndarray) -> np.ndarray:
@@ -197,27 +217,45 @@ def chain_torque_terms(model: ChainInertia, q: npt.ArrayLike, qd: npt.ArrayLike,
 
 
 def _terms_block(model, q, qd, qdd):
+    """
+    Split samples (S, n): n + 1 static cases and n + 1 moving ones.
+
+    Static (no velocity): gravity, and the columns of ``M`` from unit
+    accelerations. Moving (no acceleration, no gravity): ``qd_j e_j`` each, whose
+    sum is the centripetal part, and ``qd``, the whole velocity product. Two
+    passes, the static one without velocity terms; below :data:`ONE_PASS_BELOW`
+    samples one pass over all 2n + 2 cases costs fewer NumPy calls.
+    """
     samples, n = q.shape
-    cases = 2 * n + 2
     eye = np.eye(n)
-    rates = np.zeros((cases, samples, n))
-    accelerations = np.zeros((cases, samples, n))
-    accelerations[1:n + 1] = eye[:, None, :]                      # columns of M
-    rates[n + 1:2 * n + 1] = eye[:, None, :] * qd[None]          # qd_j e_j
-    rates[2 * n + 1] = qd                                        # C(q, qd) qd
-    gravity_on = np.zeros((cases, samples), dtype=bool)
+    frames = _joint_frames(model, q)
+    accelerations = np.zeros((n + 1, samples, n))
+    accelerations[1:] = eye[:, None, :]
+    gravity_on = np.zeros(n + 1, dtype=bool)
     gravity_on[0] = True
-    torque = _rnea(model, np.broadcast_to(q, (cases, samples, n)).reshape(-1, n),
-                   rates.reshape(-1, n), accelerations.reshape(-1, n),
-                   gravity_on.reshape(-1)).reshape(cases, samples, n)
-    mass = np.moveaxis(torque[1:n + 1], 0, -1)  # (N, n, n), column j from case 1 + j
+    rates = np.empty((n + 1, samples, n))
+    rates[:n] = eye[:, None, :] * qd[None]
+    rates[n] = qd
+    if samples < ONE_PASS_BELOW:
+        torque = _rnea(model, frames, qd=np.concatenate([np.zeros_like(rates), rates]),
+                       qdd=np.concatenate([accelerations, np.zeros_like(rates)]),
+                       gravity=np.concatenate([gravity_on, np.zeros(n + 1, dtype=bool)]))
+        static, moving = torque[:n + 1], torque[n + 1:]
+    else:
+        static = _rnea(model, frames, qdd=accelerations, gravity=gravity_on)
+        moving = _rnea(model, frames, qd=rates)
+    mass = np.moveaxis(static[1:], 0, -1)  # (S, n, n), column j from case 1 + j
     diagonal = np.einsum('kii->ki', mass)
     effective = diagonal * qdd
     coupling = np.einsum('kij,kj->ki', mass, qdd) - effective
     actuator = np.array(model.rotor_inertias) * qdd
-    centripetal = torque[n + 1:2 * n + 1].sum(axis=0)
-    coriolis = torque[2 * n + 1] - centripetal
-    return effective, coupling, actuator, centripetal, coriolis, torque[0]
+    centripetal = moving[:n].sum(axis=0)
+    coriolis = moving[n] - centripetal
+    return effective, coupling, actuator, centripetal, coriolis, static[0]
+
+
+ONE_PASS_BELOW = 32
+"""Samples below which the static and moving cases share one Newton-Euler pass."""
 
 
 def torque_terms(model: ChainInertia | ThreeLinkArm, q, qd, qdd) -> TorqueTerms:
@@ -251,7 +289,6 @@ def chain_mass_matrix(model: ChainInertia, q: npt.ArrayLike) -> np.ndarray:
     """Find the joint-space inertia matrices ``M(q)`` (N, n, n), kg m^2 (rotors left out)."""
     n = model.chain.n_joints
     q = rows(q, 'q', n)
-    samples = len(q)
-    torque = _rnea(model, np.repeat(q, n, axis=0), np.zeros((samples * n, n)),
-                   np.tile(np.eye(n), (samples, 1)), np.zeros(samples * n, dtype=bool))
-    return np.swapaxes(torque.reshape(samples, n, n), -1, -2)
+    accelerations = np.broadcast_to(np.eye(n)[:, None, :], (n, len(q), n))
+    torque = _rnea(model, _joint_frames(model, q), qdd=accelerations)  # (n, S, n): column j
+    return np.moveaxis(torque, 0, -1)
