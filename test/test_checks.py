@@ -6,6 +6,7 @@ import re
 
 import numpy as np
 import pytest
+from robot_kinematics.ros import checks
 from robot_kinematics.ros.checks import check_times, check_trajectory
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
@@ -45,3 +46,14 @@ def test_a_bad_trajectory_is_refused_saying_why(points, names, words):
 def test_times_must_be_positive_and_increase(time_ns, words):
     with pytest.raises(ValueError, match=words):
         check_times(np.array(time_ns, dtype=np.int64))
+
+
+@pytest.mark.parametrize('names, others, details', [
+    (['b', 'a', 'c'], False, ''),
+    (['b', 'a', 'c', 'gripper'], True, ''),
+    (['b', 'a', 'c', 'gripper'], False, "unknown ['gripper']"),
+    (['a', 'a', 'c'], False, "repeated ['a']; missing ['b']"),
+    (['a', 'a', 'c', 'x', 'x'], True, "repeated ['a']; missing ['b']"),
+])
+def test_joint_mismatch_says_what_differs(names, others, details):
+    assert checks.joint_mismatch(names, ['a', 'b', 'c'], others) == details

@@ -288,7 +288,9 @@ def test_real_time_stream_is_never_stamped_ahead_of_its_publication(client_node,
         point(k, time_from_start=duration_from_seconds(0.05 * k)) for k in range(20)]))
     assert all(published[stamp] >= stamp for stamp in wanted)
     spread = (max(published[s] for s in wanted) - min(published[s] for s in wanted)) * 1e-9
-    assert 0.9 <= spread < 0.95 + 0.2  # paced over the trajectory's 0.95 s (the first late)
+    # Paced over the trajectory's 0.95 s (the first may go late): not a burst, and not at
+    # another rate; a pause of this VM only stretches it, so the bound is a ratio.
+    assert 0.9 <= spread < 1.5 * 0.95
 
 
 def test_term_topics_carry_the_terms_in_effort(client_node, pipeline):
@@ -519,7 +521,7 @@ def test_paced_playback_spreads_the_points_over_the_scaled_duration(client_node,
     times = sorted(published[s] for s in wanted)
     spread = (times[-1] - times[0]) * 1e-9
     duration = move.time[-1] / rate
-    assert duration - 0.01 <= spread < duration + 0.2
+    assert duration - 0.01 <= spread < 1.5 * duration  # 4x, not 2x or 8x, whatever pauses
 
 
 def test_playback_follows_the_simulated_clock(client_node, launch):

@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from robot_kinematics.core.dh import DHChain
-from robot_kinematics.core.validation import preview
+from robot_kinematics.core.validation import distinct_names, preview
 
 HALF_PI = math.pi / 2
 
@@ -74,7 +74,7 @@ class SixLinkArm:
         for name in ('l1', 'l2', 'l3', 'l4', 'le'):
             low = MIN_LINK_LENGTH if name in ('l2', 'l3') else 0.0
             _check_range(name, getattr(self, name), low, MAX_LENGTH, 'm')
-        _check_names(self.joint_names, 6)
+        distinct_names(self.joint_names, 'joint_names', 6)
         _check_limits(self.lower, self.upper, 6)
         object.__setattr__(self, 'joint_names', tuple(self.joint_names))
         object.__setattr__(self, 'lower', tuple(float(v) for v in self.lower))
@@ -135,7 +135,7 @@ class ThreeLinkArm:
         for k in (1, 2):
             _check_range(f'l{k + 1}', self.lengths[k], MIN_LINK_LENGTH, MAX_LENGTH, 'm')
         _check_range('gravity', self.gravity, 0.0, MAX_GRAVITY, 'm/s^2')
-        _check_names(self.joint_names, 3)
+        distinct_names(self.joint_names, 'joint_names', 3)
         object.__setattr__(self, 'joint_names', tuple(self.joint_names))
 
 
@@ -143,12 +143,6 @@ def _check_range(name: str, value: float, low: float, high: float, unit: str) ->
     """Raise ValueError unless ``low <= value <= high`` (which also refuses NaN)."""
     if not low <= value <= high:
         raise ValueError(f'{name} must be from {low:g} to {high:g} {unit}, got {value:g}')
-
-
-def _check_names(names, n_joints: int) -> None:
-    if len(names) != n_joints or len(set(names)) != n_joints or not all(names):
-        raise ValueError(f'joint_names must hold {n_joints} distinct names, got '
-                         f'{preview(list(names))}')
 
 
 def _check_limits(lower, upper, n_joints: int) -> None:

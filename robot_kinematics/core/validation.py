@@ -72,3 +72,19 @@ class SampleError(ValueError):
 def first_bad(bad: np.ndarray) -> int | None:
     """Index of the first True entry of ``bad``, or None."""
     return int(np.argmax(bad)) if bad.any() else None
+
+
+def distinct_names(values, name: str, count: int, max_length: int | None = None) -> tuple:
+    """
+    Give ``values`` as ``count`` distinct non-empty names (of at most ``max_length`` characters).
+
+    Raises ValueError naming ``name`` and quoting a short prefix of ``values`` otherwise.
+    """
+    values = tuple(values)
+    if (len(values) != count or len(set(values)) != count or not all(
+            isinstance(v, str) and v and (max_length is None or len(v) <= max_length)
+            for v in values)):
+        within = '' if max_length is None else f' of 1 to {max_length} characters'
+        raise ValueError(f'{name} must hold {count} distinct names{within}, got '
+                         f'{preview(list(values))}')
+    return values

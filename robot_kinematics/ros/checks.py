@@ -79,11 +79,22 @@ def _check_names(names: list, joint_names: list) -> None:
     if len(names) != len(joint_names):
         raise ValueError(f'the trajectory names {len(names)} joints ({preview(names)}); '
                          f'this arm has {len(joint_names)}: {joint_names}')
-    if sorted(names) == sorted(joint_names):
-        return
-    repeated = sorted({name for name in names if names.count(name) > 1})
-    unknown = [name for name in names if name not in joint_names]
+    details = joint_mismatch(names, joint_names)
+    if details:
+        raise ValueError(f'joints {preview(names)} are not {joint_names}: {details}')
+
+
+def joint_mismatch(names, joint_names, others: bool = False) -> str:
+    """
+    Say how ``names`` fail to name each of ``joint_names`` once ('' if they do not fail).
+
+    Repeated and missing joints of the arm, and unless ``others`` are allowed
+    (a ``joint_states`` may name more joints), unknown ones.
+    """
+    names = list(names)
+    repeated = sorted({name for name in names if names.count(name) > 1
+                       and (others is False or name in joint_names)})
+    unknown = [] if others else [name for name in names if name not in joint_names]
     missing = [name for name in joint_names if name not in names]
-    details = '; '.join(f'{what} {preview(found)}' for what, found in (
+    return '; '.join(f'{what} {preview(found)}' for what, found in (
         ('repeated', repeated), ('unknown', unknown), ('missing', missing)) if found)
-    raise ValueError(f'joints {preview(names)} are not {joint_names}: {details}')

@@ -206,11 +206,8 @@ def state_arrays(state: JointState, joint_names, max_joints: int, max_name_lengt
         if longest > max_name_length:
             raise ValueError(f'the state names a joint of {longest} characters, more than '
                              f'max_name_length ({max_name_length})')
-        missing = [name for name in joint_names if name not in names]
-        repeated = sorted({name for name in joint_names if names.count(name) > 1})
-        if missing or repeated:
-            details = '; '.join(f'{what} {preview(found)}' for what, found in (
-                ('missing', missing), ('repeated', repeated)) if found)
+        details = checks.joint_mismatch(names, joint_names, others=True)
+        if details:
             raise ValueError(f'the state lacks joints of this arm: {details}')
         order = [names.index(name) for name in joint_names]
         if len(order_cache) >= 64:

@@ -159,16 +159,6 @@ def floats(values, name: str, count: int) -> tuple[float, ...]:
     return tuple(float(v) for v in values)
 
 
-def names(values, name: str, count: int, max_length: int) -> tuple[str, ...]:
-    """``values`` as ``count`` distinct non-empty names of at most ``max_length`` characters."""
-    values = tuple(values)
-    if (len(values) != count or len(set(values)) != count
-            or not all(0 < len(v) <= max_length for v in values)):
-        raise ValueError(f'{name} must hold {count} distinct names of 1 to {max_length} '
-                         f'characters, got {preview(list(values))}')
-    return values
-
-
 def frame(value: str, name: str, max_length: int) -> str:
     """``value`` as a frame id: non-empty, at most ``max_length`` characters."""
     if not 0 < len(value) <= max_length:

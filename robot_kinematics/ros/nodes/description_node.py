@@ -14,6 +14,7 @@ m, kg, kg m^2, m/s^2.
 from rclpy.node import Node
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.urdf import three_link_urdf
+from robot_kinematics.core.validation import distinct_names
 from robot_kinematics.ros import description, parameters, runner
 from robot_kinematics.ros.parameters import Spec
 from robot_kinematics.ros.qos import LATCHED
@@ -38,8 +39,8 @@ def build_description(values: dict) -> str:
         masses=parameters.floats(values['masses'], 'masses', 3),
         actuator_inertias=parameters.floats(values['actuator_inertias'], 'actuator_inertias', 3),
         gravity=values['gravity'],
-        joint_names=parameters.names(values['joint_names'], 'joint_names', 3,
-                                     values['max_name_length'])))
+        joint_names=distinct_names(values['joint_names'], 'joint_names', 3,
+                                   values['max_name_length'])))
 
 
 class DescriptionNode(Node):

@@ -26,7 +26,7 @@ from robot_kinematics.core.ik6 import CONFIGURATIONS
 from robot_kinematics.core.ik_solutions import rank_by_seed
 from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.urdf_chain import chain_from_urdf
-from robot_kinematics.core.validation import preview, shorten
+from robot_kinematics.core.validation import distinct_names, preview, shorten
 from robot_kinematics.ros import conversions, description, parameters, runner
 from robot_kinematics.ros.parameters import Spec
 from robot_kinematics.ros.qos import SERVICE
@@ -69,8 +69,8 @@ def build_solver(values: dict) -> Solver:
     upper = parameters.floats(values['upper_limits'], 'upper_limits', 6)
     limits = {'lower': lower, 'upper': upper} if values['joint_limits_enabled'] else {}
     frame = parameters.frame(values['base_frame'], 'base_frame', values['max_name_length'])
-    joint_names = parameters.names(values['joint_names'], 'joint_names', 6,
-                                   values['max_name_length'])
+    joint_names = distinct_names(values['joint_names'], 'joint_names', 6,
+                                 values['max_name_length'])
     arm = SixLinkArm(l1=values['l1'], l2=values['l2'], l3=values['l3'], l4=values['l4'],
                      le=values['le'], joint_names=joint_names, **limits)
     links = tuple(parameters.frame(values[name], name, values['max_name_length'])
