@@ -15,12 +15,12 @@ the rotor inertias reflected to the joints, joint i's torque is
 
 (effective, coupling and actuator inertia, centripetal, Coriolis, gravity).
 Every part comes from recursive Newton-Euler passes (``rnea``) over a batch
-of cases: ``g = rnea(q, 0, 0)``; column j of ``M`` is ``rnea(q, 0, e_j)``
-without gravity (these n + 1 static cases skip every velocity term); the
-centripetal part is ``sum_j rnea(q, qd_j e_j, 0)`` without gravity; the
-Coriolis part is ``rnea(q, qd, 0)`` without gravity less the centripetal part.
-Vectorised over samples and cases at once; the joint frames are made once a
-sample.
+of cases: ``g = rnea(q, 0, 0)``; ``M qdd = rnea(q, 0, qdd) - g`` (these static
+cases skip every velocity term), its diagonal from the composite inertia
+beyond each joint; the centripetal part is ``sum_j rnea(q, qd_j e_j, 0)``
+without gravity; the Coriolis part is ``rnea(q, qd, 0)`` without gravity less
+the centripetal part. Vectorised over samples and cases at once; the joint
+frames are made once a sample.
 
 Body ``i`` is the child link of joint ``i`` with everything fixed to it: links
 on fixed joints, and links beyond joints off the chain, held at zero, ride on
@@ -42,7 +42,7 @@ from robot_kinematics.core.subproblems import cross
 from robot_kinematics.core.validation import rows
 
 BLOCK_SIZE = 4096
-"""Samples per pass (each carries 2n + 2 cases, in two passes)."""
+"""Samples per block (each carries n + 3 Newton-Euler cases, in two passes)."""
 
 
 @dataclass(frozen=True)
@@ -218,44 +218,84 @@ def chain_torque_terms(model: ChainInertia, q: npt.ArrayLike, qd: npt.ArrayLike,
 
 def _terms_block(model, q, qd, qdd):
     """
-    Split samples (S, n): n + 1 static cases and n + 1 moving ones.
+    Split samples (S, n) into the six terms.
 
-    Static (no velocity): gravity, and the columns of ``M`` from unit
-    accelerations. Moving (no acceleration, no gravity): ``qd_j e_j`` each, whose
-    sum is the centripetal part, and ``qd``, the whole velocity product. Two
-    passes, the static one without velocity terms; below :data:`ONE_PASS_BELOW`
-    samples one pass over all 2n + 2 cases costs fewer NumPy calls.
+    Moving cases (no acceleration, no gravity): ``qd_j e_j`` each, whose sum
+    is the centripetal part, and ``qd``, the whole velocity product. Static
+    cases (no velocity): gravity ``g`` and ``g + M qdd``, with the diagonal of
+    ``M`` from the composite inertias (:func:`_inertia_diagonal`), in a pass
+    that leaves out every velocity term. Below :data:`ONE_PASS_BELOW` samples,
+    where NumPy calls cost more than arithmetic, one pass takes gravity, the n
+    columns of ``M`` (unit accelerations) and the moving cases together.
     """
     samples, n = q.shape
     eye = np.eye(n)
     frames = _joint_frames(model, q)
-    accelerations = np.zeros((n + 1, samples, n))
-    accelerations[1:] = eye[:, None, :]
-    gravity_on = np.zeros(n + 1, dtype=bool)
-    gravity_on[0] = True
     rates = np.empty((n + 1, samples, n))
     rates[:n] = eye[:, None, :] * qd[None]
     rates[n] = qd
     if samples < ONE_PASS_BELOW:
-        torque = _rnea(model, frames, qd=np.concatenate([np.zeros_like(rates), rates]),
-                       qdd=np.concatenate([accelerations, np.zeros_like(rates)]),
-                       gravity=np.concatenate([gravity_on, np.zeros(n + 1, dtype=bool)]))
-        static, moving = torque[:n + 1], torque[n + 1:]
+        units = np.broadcast_to(eye[:, None, :], (n, samples, n))
+        still = np.zeros((n + 1, samples, n))
+        torque = _rnea(model, frames, qd=np.concatenate([still, rates]),
+                       qdd=np.concatenate([still[:1], units, still]),
+                       gravity=np.arange(2 * n + 2) == 0)
+        gravity, moving = torque[0], torque[n + 1:]
+        mass = np.moveaxis(torque[1:n + 1], 0, -1)  # (S, n, n), column j from case 1 + j
+        effective = np.einsum('kii->ki', mass) * qdd
+        coupling = np.einsum('kij,kj->ki', mass, qdd) - effective
     else:
-        static = _rnea(model, frames, qdd=accelerations, gravity=gravity_on)
+        gravity, loaded = _rnea(model, frames, qdd=np.stack([np.zeros_like(qdd), qdd]),
+                                gravity=np.ones(2, dtype=bool))
         moving = _rnea(model, frames, qd=rates)
-    mass = np.moveaxis(static[1:], 0, -1)  # (S, n, n), column j from case 1 + j
-    diagonal = np.einsum('kii->ki', mass)
-    effective = diagonal * qdd
-    coupling = np.einsum('kij,kj->ki', mass, qdd) - effective
+        effective = _inertia_diagonal(model, frames) * qdd
+        coupling = loaded - gravity - effective
     actuator = np.array(model.rotor_inertias) * qdd
     centripetal = moving[:n].sum(axis=0)
     coriolis = moving[n] - centripetal
-    return effective, coupling, actuator, centripetal, coriolis, static[0]
+    return effective, coupling, actuator, centripetal, coriolis, gravity
 
 
 ONE_PASS_BELOW = 32
-"""Samples below which the static and moving cases share one Newton-Euler pass."""
+"""Samples below which one Newton-Euler pass takes every case, the columns of ``M`` among them."""
+
+
+def _inertia_diagonal(model: ChainInertia, frames: np.ndarray) -> np.ndarray:
+    r"""
+    Find ``M_ii`` (S, n): the inertia of bodies i..n, rigid, about joint i's axis.
+
+    .. math:: M_{ii} = a_i^T J_i a_i, \quad
+              J_i = \sum_{k \ge i} I_k + m_k (|r_k|^2 \mathbb{1} - r_k r_k^T)
+
+    with ``r_k`` body k's centre from joint i's origin, in frame i. Inwards from
+    the tip, the bodies beyond i keep their mass ``m``, first moment ``h`` and
+    ``J`` about the next origin; moved by ``R`` and ``p`` (that origin in frame
+    i), with ``g = R h``: ``h -> m p + g`` and ``J -> R J R^T + m (|p|^2 1 - p p^T)
+    + 2 (p . g) 1 - p g^T - g p^T``.
+    """
+    bodies = model.arrays
+    n, samples = model.chain.n_joints, frames.shape[0]
+    offsets = model.chain.origin_matrices[:, :3, 3]
+    centres = np.array(model.centres)
+    eye = np.eye(3)
+    own = [bodies.inertias_t[i].T + bodies.masses[i] * (
+        centres[i] @ centres[i] * eye - np.outer(centres[i], centres[i])) for i in range(n)]
+    diagonal = np.empty((samples, n))
+    mass, moment, inertia = 0.0, np.zeros((samples, 3)), np.zeros((samples, 3, 3))
+    for i in reversed(range(n)):
+        if i + 1 < n:
+            turn, p = frames[:, i + 1], offsets[i + 1]
+            g = np.einsum('sab,sb->sa', turn, moment)
+            inertia = (turn @ inertia @ np.swapaxes(turn, -1, -2)
+                       + mass * (p @ p * eye - np.outer(p, p))
+                       + 2.0 * (g @ p)[:, None, None] * eye
+                       - p[:, None] * g[:, None, :] - g[:, :, None] * p)
+            moment = mass * p + g
+        mass = mass + bodies.masses[i]
+        moment = moment + bodies.masses[i] * centres[i]
+        inertia = inertia + own[i]
+        diagonal[:, i] = np.einsum('a,sab,b->s', bodies.axes[i], inertia, bodies.axes[i])
+    return diagonal
 
 
 def torque_terms(model: ChainInertia | ThreeLinkArm, q, qd, qdd) -> TorqueTerms:
