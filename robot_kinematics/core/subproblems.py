@@ -34,9 +34,21 @@ def _dot(a, b):
     return np.einsum('...i,...i->...', a, b)
 
 
+LEVI_CIVITA = np.zeros((3, 3, 3))
+for _i, _j, _k in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
+    LEVI_CIVITA[_i, _j, _k], LEVI_CIVITA[_i, _k, _j] = 1.0, -1.0
+"""``epsilon_ijk``: ``(a x b)_i = epsilon_ijk a_j b_k``."""
+
+FEW_VECTORS = 64
+"""Up to this many vectors a cross product is one ``einsum`` with :data:`LEVI_CIVITA`
+(one NumPy call); above, three components written in place (less arithmetic)."""
+
+
 def cross(a, b) -> np.ndarray:
     """Take ``a x b`` over the last axis (``numpy.cross`` costs 3x as much on small arrays)."""
     a, b = np.asarray(a), np.asarray(b)
+    if max(a.size, b.size) <= 3 * FEW_VECTORS:
+        return np.einsum('ijk,...j,...k->...i', LEVI_CIVITA, a, b)
     product = np.empty(np.broadcast_shapes(a.shape, b.shape))
     for i, (j, k) in enumerate(((1, 2), (2, 0), (0, 1))):
         np.subtract(a[..., j] * b[..., k], a[..., k] * b[..., j], out=product[..., i])
