@@ -285,13 +285,13 @@ def _status(shoulder, elbow, wrist):
     return status
 
 
-def _wrist_rotation(chain, poses, first_three):
-    """``R4 R5 R6 = (R1 R2 R3)^T R_pose R_home^T`` for each row of ``first_three`` (.., 3)."""
+def _in_wrist(chain, poses, first_three, vector):
+    """``(R1 R2 R3)^T R_pose R_home^T vector`` at (K, 4, 4) poses and angles (K, 3), by turns."""
     omega, _, home = chain.screw_axes
-    rotation = np.eye(3)
+    placed = poses[:, :3, :3] @ (home[:3, :3].T @ vector)
     for j in range(3):
-        rotation = rotation @ rotations_about(omega[j], first_three[..., j])
-    return np.swapaxes(rotation, -1, -2) @ poses[:, None, :3, :3] @ home[:3, :3].T
+        placed = turn(omega[j], -first_three[:, j], placed)
+    return placed
 
 
 def _roots(pair) -> np.ndarray:
@@ -338,28 +338,23 @@ def _solve_spherical_wrist(chain, poses, free=False):
         theta1, reached, free1, poses, double3 | (missed3 > 0))
     elbow = rotate(omega[2], points[2], theta3, np.broadcast_to(centre, reached.shape))
     theta2, _ = rotation_between(k, elbow - points[1], reached - points[1])
-    wrist = _wrist_rotation(chain, poses, np.stack([theta1, theta2, theta3], -1)[:, None])[:, 0]
-    v = wrist @ omega[5]
+    # The wrist's rotation W = R4 R5 R6 is needed only on axis 6 and a normal to it.
+    first_three = np.stack([theta1, theta2, theta3], -1)
+    normal = normal_to(omega[5])
+    v, placed = (_in_wrist(chain, poses, first_three, x) for x in (omega[5], normal))
     *theta5s, _, _, _ = rotations_to_height(omega[3], omega[4], omega[5], v @ omega[3])
     theta5 = _roots(theta5s)
-    theta1, theta2, theta3, wrist, v, free1, elbow_singular = _twice(
-        theta1, theta2, theta3, wrist, v, free1, elbow_singular)
+    theta1, theta2, theta3, v, placed, free1, elbow_singular = _twice(
+        theta1, theta2, theta3, v, placed, free1, elbow_singular)
     turned = turn(omega[4], theta5, np.broadcast_to(omega[5], v.shape))
     theta4, wrist_free = rotation_between(omega[3], turned, v)
-    theta6 = _last_joint(omega, wrist, theta4, theta5)
+    # R6 normal = R5^T R4^T (R4 R5 R6 normal): the normal turned back, vectors only.
+    theta6, _ = rotation_between(omega[5], normal, turn(omega[4], -theta5, turn(
+        omega[3], -theta4, placed)))
     q = np.stack([theta1, theta2, theta3, theta4, theta5, theta6], -1)
     order = (2, 1, 0)  # the roots went theta1, theta3, theta5: (wrist, elbow, shoulder, pose)
     status = _status(free1, elbow_singular, wrist_free)
     return _per_pose(q, m, order), _per_pose(status, m, order), _per_pose(wrist_free, m, order)
-
-
-def _last_joint(omega, wrist, theta4, theta5):
-    """theta6 from ``R6 = (R4 R5)^T wrist``: a vector normal to axis 6, turned into place."""
-    normal = normal_to(omega[5])
-    r45 = rotations_about(omega[3], theta4) @ rotations_about(omega[4], theta5)
-    goal = (np.swapaxes(r45, -1, -2) @ wrist @ normal[:, None])[..., 0]
-    theta6, _ = rotation_between(np.broadcast_to(omega[5], goal.shape), normal, goal)
-    return theta6
 
 
 def _solve_three_parallel(chain, poses, free=False):
@@ -398,24 +393,23 @@ def _solve_three_parallel(chain, poses, free=False):
     theta6, wrist_free = rotation_between(omega[5], np.swapaxes(g, -1, -2) @ k,
                                           np.swapaxes(r5, -1, -2) @ k)
     r56 = r5 @ rotations_about(omega[5], theta6)
-    pitch_rotation = g @ np.swapaxes(r56, -1, -2)  # R(k, pitch)
+    normal = normal_to(k)
+    pitch, _ = rotation_between(k, normal, g @ np.swapaxes(r56, -1, -2) @ normal)  # R(k, pitch)
     if free:
-        pitch_rotation, theta6 = _mid_reach_pitch(omega, points, centre, reached, g, r5)
+        pitch, theta6 = _mid_reach_pitch(omega, points, centre, reached, g, r5)
     # e2 e3 e4 centre = reached, and R2 R3 R4 = R(k, pitch): joint 4's point goes to
-    joint4 = reached - (pitch_rotation @ (centre - points[3])[:, None])[..., 0]
+    joint4 = reached - turn(k, pitch, np.broadcast_to(centre - points[3], reached.shape))
     *theta3s, missed3, _, double3 = rotations_to_distance(
         omega[2], points[3] - points[2], points[1] - points[2],
         np.linalg.norm(joint4 - points[1], axis=-1))
     theta3 = _roots(theta3s)
-    theta1, theta5, theta6, joint4, pitch_rotation, free1, wrist_free, elbow_singular = _twice(
-        theta1, theta5, theta6, joint4, pitch_rotation, free1, wrist_free,
-        double3 | (missed3 > 0))
+    theta1, theta5, theta6, joint4, pitch, free1, wrist_free, elbow_singular = _twice(
+        theta1, theta5, theta6, joint4, pitch, free1, wrist_free, double3 | (missed3 > 0))
     elbow = rotate(omega[2], points[2], theta3, np.broadcast_to(points[3], joint4.shape))
     theta2, _ = rotation_between(k, elbow - points[1], joint4 - points[1])
-    r23 = rotations_about(omega[1], theta2) @ rotations_about(omega[2], theta3)
-    r4 = np.swapaxes(r23, -1, -2) @ pitch_rotation
-    normal = normal_to(omega[3])
-    theta4, _ = rotation_between(omega[3], normal, (r4 @ normal[:, None])[..., 0])
+    # Axes 2, 3, 4 are +-k: R2 R3 R4 = R(k, s2 theta2 + s3 theta3 + s4 theta4), s_i = omega_i . k.
+    s2, s3, s4 = np.sign(omega[1:4] @ k)
+    theta4 = s4 * (pitch - s2 * theta2 - s3 * theta3)
     q = np.stack([theta1, theta2, theta3, theta4, theta5, theta6], -1)
     order = (2, 0, 1)  # the roots went theta1, theta5, theta3: (elbow, wrist, shoulder, pose)
     status = _status(free1, elbow_singular, wrist_free)
@@ -423,7 +417,7 @@ def _solve_three_parallel(chain, poses, free=False):
 
 
 def _mid_reach_pitch(omega, points, centre, reached, g, r5):
-    """Find the pitch rotation ``R(k, pitch)`` putting joint 4 at mid-reach, and theta6."""
+    """Find the pitch (rad, about ``k``) putting joint 4 at mid-reach, and theta6."""
     k = omega[1]
     m = len(reached)
     a = reached - points[1]
@@ -436,7 +430,7 @@ def _mid_reach_pitch(omega, points, centre, reached, g, r5):
     normal = normal_to(omega[5])
     theta6, _ = rotation_between(np.broadcast_to(omega[5], (m, 3)),
                                  np.broadcast_to(normal, (m, 3)), (r6 @ normal[:, None])[..., 0])
-    return pitch_rotation, theta6
+    return pitch, theta6
 
 
 _SOLVERS = {'spherical_wrist_two_parallel': _solve_spherical_wrist,
