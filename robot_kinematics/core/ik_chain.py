@@ -43,7 +43,7 @@ from robot_kinematics.core import ik_search
 from robot_kinematics.core.angles import wrap_to_pi
 from robot_kinematics.core.backend import ARRAY
 from robot_kinematics.core.chain import chain_forward_kinematics, compose_chain, FEW
-from robot_kinematics.core.chain import rotations_about, SerialChain
+from robot_kinematics.core.chain import SerialChain
 from robot_kinematics.core.dh import forward_kinematics
 from robot_kinematics.core.ik6 import CONFIGURATIONS, solve_six_link_ik
 from robot_kinematics.core.ik_parts import GEOMETRY_TOLERANCE, meeting_point, normal_to, parallel
@@ -285,12 +285,17 @@ def _status(shoulder, elbow, wrist):
     return status
 
 
-def _in_wrist(chain, poses, first_three, vector):
-    """``(R1 R2 R3)^T R_pose R_home^T vector`` at (K, 4, 4) poses and angles (K, 3), by turns."""
+def _undone(chain, poses, first, vector):
+    """
+    ``(R_1 ... R_j)^T R_pose R_home^T vector``: a tip-frame vector with joints 1..j undone.
+
+    Poses (K, 4, 4), their first j angles (K, j), ``vector`` (3,) or (K, 3); by vector turns.
+    """
     omega, _, home = chain.screw_axes
-    placed = poses[:, :3, :3] @ (home[:3, :3].T @ vector)
-    for j in range(3):
-        placed = turn(omega[j], -first_three[:, j], placed)
+    placed = np.einsum('kab,kb->ka', poses[:, :3, :3],
+                       np.broadcast_to(vector @ home[:3, :3], (len(poses), 3)))
+    for j in range(first.shape[1]):
+        placed = turn(omega[j], -first[:, j], placed)
     return placed
 
 
@@ -341,7 +346,7 @@ def _solve_spherical_wrist(chain, poses, free=False):
     # The wrist's rotation W = R4 R5 R6 is needed only on axis 6 and a normal to it.
     first_three = np.stack([theta1, theta2, theta3], -1)
     normal = normal_to(omega[5])
-    v, placed = (_in_wrist(chain, poses, first_three, x) for x in (omega[5], normal))
+    v, placed = (_undone(chain, poses, first_three, x) for x in (omega[5], normal))
     *theta5s, _, _, _ = rotations_to_height(omega[3], omega[4], omega[5], v @ omega[3])
     theta5 = _roots(theta5s)
     theta1, theta2, theta3, v, placed, free1, elbow_singular = _twice(
@@ -375,10 +380,9 @@ def _solve_three_parallel(chain, poses, free=False):
     theta1 = -_roots(minus_theta1)
     target, free1, poses = _twice(target, free1, poses)
     reached = rotate(omega[0], points[0], -theta1, target)  # the centre, joint 1 undone
-    # G = R1^T R_pose R_home^T = R(k, pitch) R5 R6.
-    g = (np.swapaxes(rotations_about(omega[0], theta1), -1, -2) @ poses[:, :3, :3]
-         @ home[:3, :3].T)
-    target6 = g @ omega[5]
+    # G = R1^T R_pose R_home^T = R(k, pitch) R5 R6, used on vectors only.
+    target6 = _undone(chain, poses, theta1[:, None], omega[5])  # G omega6
+    g_k = np.einsum('kba,kb->ka', poses[:, :3, :3], turn(omega[0], theta1, k)) @ home[:3, :3].T
     # With axis 5 normal to k and to axis 6 (UR arms, the paper's), the sine of the angle
     # between k and axis 6 is |k x axis 6|: exact at the straight wrist, where acos is not.
     square = abs(omega[4] @ k) < GEOMETRY_TOLERANCE and abs(
@@ -387,16 +391,15 @@ def _solve_three_parallel(chain, poses, free=False):
         k, omega[4], omega[5], target6 @ k,
         np.linalg.norm(cross(target6, k), axis=-1) if square else None)
     theta5 = _roots(theta5s)
-    theta1, reached, g, free1 = _twice(theta1, reached, g, free1)
-    r5 = rotations_about(omega[4], theta5)
+    theta1, reached, poses, g_k, free1 = _twice(theta1, reached, poses, g_k, free1)
     # R6^T R5^T k = G^T k, so R6 (G^T k) = R5^T k.
-    theta6, wrist_free = rotation_between(omega[5], np.swapaxes(g, -1, -2) @ k,
-                                          np.swapaxes(r5, -1, -2) @ k)
-    r56 = r5 @ rotations_about(omega[5], theta6)
+    theta6, wrist_free = rotation_between(omega[5], g_k, turn(omega[4], -theta5, k))
     normal = normal_to(k)
-    pitch, _ = rotation_between(k, normal, g @ np.swapaxes(r56, -1, -2) @ normal)  # R(k, pitch)
+    # R(k, pitch) = G R6^T R5^T: the pitch turns the normal to G R6^T R5^T normal.
+    pitch, _ = rotation_between(k, normal, _undone(chain, poses, theta1[:, None], turn(
+        omega[5], -theta6, turn(omega[4], -theta5, normal))))
     if free:
-        pitch, theta6 = _mid_reach_pitch(omega, points, centre, reached, g, r5)
+        pitch, theta6 = _mid_reach_pitch(chain, centre, reached, poses, theta1, theta5)
     # e2 e3 e4 centre = reached, and R2 R3 R4 = R(k, pitch): joint 4's point goes to
     joint4 = reached - turn(k, pitch, np.broadcast_to(centre - points[3], reached.shape))
     *theta3s, missed3, _, double3 = rotations_to_distance(
@@ -416,8 +419,9 @@ def _solve_three_parallel(chain, poses, free=False):
     return _per_pose(q, m, order), _per_pose(status, m, order), _per_pose(wrist_free, m, order)
 
 
-def _mid_reach_pitch(omega, points, centre, reached, g, r5):
+def _mid_reach_pitch(chain, centre, reached, poses, theta1, theta5):
     """Find the pitch (rad, about ``k``) putting joint 4 at mid-reach, and theta6."""
+    omega, points, _ = chain.screw_axes
     k = omega[1]
     m = len(reached)
     a = reached - points[1]
@@ -425,11 +429,12 @@ def _mid_reach_pitch(omega, points, centre, reached, g, r5):
     mid = (np.sum((points[3] - points[2]) ** 2) + np.sum((points[1] - points[2]) ** 2))
     pitch, *_ = rotations_to_height(a, np.broadcast_to(k, (m, 3)), v,
                                     0.5 * (np.sum(a * a, -1) + np.sum(v * v, -1) - mid))
-    pitch_rotation = rotations_about(k, pitch)
-    r6 = np.swapaxes(r5, -1, -2) @ np.swapaxes(pitch_rotation, -1, -2) @ g
+    # R6 = R5^T R(k, pitch)^T G: theta6 turns a normal to axis 6 to R6 of it.
     normal = normal_to(omega[5])
+    goal = turn(omega[4], -theta5, turn(k, -pitch, _undone(chain, poses, theta1[:, None],
+                                                           normal)))
     theta6, _ = rotation_between(np.broadcast_to(omega[5], (m, 3)),
-                                 np.broadcast_to(normal, (m, 3)), (r6 @ normal[:, None])[..., 0])
+                                 np.broadcast_to(normal, (m, 3)), goal)
     return pitch, theta6
 
 
