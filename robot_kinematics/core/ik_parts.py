@@ -52,15 +52,17 @@ def rotate(omega, point, angle, x):
 
 def turn(omega, angle, v):
     r"""
-    ``R(omega, angle) v`` for vectors ``v`` (..., 3), Rodrigues' formula on the vector.
+    ``R(omega, angle) v`` for vectors ``v`` (..., 3) about one unit axis (3,), Rodrigues' formula.
 
     .. math:: R v = v \cos\theta + (\omega \times v) \sin\theta
               + \omega (\omega \cdot v)(1 - \cos\theta)
+
+    ``omega x v`` is ``v [omega]_x^T`` (row vectors): one matrix product.
     """
-    omega, angle = np.asarray(omega), np.asarray(angle)[..., None]
-    cosine, sine = ARRAY.cos_sin(angle)
-    along = np.sum(omega * v, axis=-1, keepdims=True) * (1.0 - cosine)
-    return v * cosine + cross(omega, v) * sine + omega * along
+    (x, y, z), v = omega, np.asarray(v)
+    cosine, sine = ARRAY.cos_sin(np.asarray(angle)[..., None])
+    across = v @ np.array([[0.0, z, -y], [-z, 0.0, x], [y, -x, 0.0]])
+    return v * cosine + across * sine + np.multiply.outer((v @ omega), omega) * (1.0 - cosine)
 
 
 def normal_to(axis):
