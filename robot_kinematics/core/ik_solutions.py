@@ -115,16 +115,17 @@ def fit_limits(arm, q: np.ndarray, status: np.ndarray, seed) -> None:
 
     Solutions with no such ``k`` for some joint get :attr:`IKStatus.JOINT_LIMIT`.
     """
-    beyond_limits = np.zeros(status.shape, dtype=bool)
-    for k, low, high in arm.limited_joints:
-        angle = q[..., k]
-        reference = angle if seed is None else seed[..., None, k]
-        fewest = np.ceil((low - LIMIT_TOLERANCE - angle) / TURN)
-        most = np.floor((high + LIMIT_TOLERANCE - angle) / TURN)
-        turns = np.clip(np.round((reference - angle) / TURN), fewest, most)
-        within = fewest <= most
-        q[..., k] = angle + TURN * np.where(within, turns, 0.0)
-        beyond_limits |= ~within
+    if not arm.limited_joints:
+        return
+    index, low, high = (np.array(column) for column in zip(*arm.limited_joints))
+    angle = q[..., index]  # every limited joint at once: (..., K, L)
+    reference = angle if seed is None else seed[..., None, index]
+    fewest = np.ceil((low - LIMIT_TOLERANCE - angle) / TURN)
+    most = np.floor((high + LIMIT_TOLERANCE - angle) / TURN)
+    within = fewest <= most
+    turns = np.clip(np.round((reference - angle) / TURN), fewest, most)
+    q[..., index] = angle + TURN * np.where(within, turns, 0.0)
+    beyond_limits = ~within.all(axis=-1)
     np.maximum(status, IKStatus.JOINT_LIMIT * beyond_limits, out=status, casting='unsafe')
 
 
