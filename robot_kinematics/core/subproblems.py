@@ -31,6 +31,12 @@ rounding: the angle is taken as 0."""
 
 
 def _dot(a, b):
+    """Take ``a . b`` over the last axis; with one fixed vector, one matrix product."""
+    a, b = np.asarray(a), np.asarray(b)
+    if a.ndim == 1:
+        return b @ a
+    if b.ndim == 1:
+        return a @ b
     return np.einsum('...i,...i->...', a, b)
 
 
