@@ -152,7 +152,7 @@ class SerialChain:
         turns = [np.eye(4)]
         for axis in self.axes:
             turn = np.eye(4)
-            turn[:3, :3] = _z_to(np.array(axis))
+            turn[:3, :3] = axis_frame(np.array(axis))
             turns.append(turn)
         turns.append(np.eye(4))
         links = list(self.origin_matrices) + [self.tip_matrix]
@@ -167,7 +167,7 @@ class SerialChain:
                      for frame in self.z_matrices)
 
 
-def _z_to(axis: np.ndarray) -> np.ndarray:
+def axis_frame(axis: np.ndarray) -> np.ndarray:
     """Find a rotation whose third column is the unit ``axis``, a signed permutation if it can."""
     helper = np.zeros(3)
     helper[np.argmin(np.abs(axis))] = 1.0  # a coordinate axis, exact when ``axis`` is one too

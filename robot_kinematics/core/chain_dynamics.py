@@ -38,7 +38,7 @@ from robot_kinematics.core.chain import rotations_about, SerialChain
 from robot_kinematics.core.dynamics import joint_torque_terms, state_torque_terms, TERM_NAMES
 from robot_kinematics.core.dynamics import TorqueTerms
 from robot_kinematics.core.models import ThreeLinkArm
-from robot_kinematics.core.subproblems import cross
+from robot_kinematics.core.subproblems import cross, cross_matrix
 from robot_kinematics.core.validation import rows
 
 BLOCK_SIZE = 4096
@@ -92,8 +92,8 @@ class ChainInertia:
         """Give the constants of the Newton-Euler pass as arrays, made once."""
         origins = self.chain.origin_matrices
         axes = np.array(self.chain.axes)
-        return BodyArrays(axes, origins[:, :3, :3], _skew(origins[:, :3, 3]),
-                          _skew(np.array(self.centres)), _skew(axes), np.array(self.masses),
+        return BodyArrays(axes, origins[:, :3, :3], cross_matrix(origins[:, :3, 3]),
+                          cross_matrix(self.centres), cross_matrix(axes), np.array(self.masses),
                           np.swapaxes(np.array(self.inertias).reshape(-1, 3, 3), -1, -2),
                           np.array(self.gravity))
 
@@ -177,14 +177,6 @@ def _joint_frames(model: ChainInertia, q: np.ndarray) -> np.ndarray:
     """Each joint's frame in the one before, ``origin_i R(a_i, q_i)``: (S, n, 3, 3) of (S, n)."""
     bodies = model.arrays
     return np.einsum('iab,kibc->kiac', bodies.links, rotations_about(bodies.axes, q))
-
-
-def _skew(vectors: np.ndarray) -> np.ndarray:
-    """``[v]_x`` (..., 3, 3) of vectors (..., 3): ``a [v]_x = a x v`` for a row vector ``a``."""
-    x, y, z = np.moveaxis(vectors, -1, 0)
-    zero = np.zeros_like(x)
-    return np.stack([np.stack([zero, -z, y], -1), np.stack([z, zero, -x], -1),
-                     np.stack([-y, x, zero], -1)], -2)
 
 
 def chain_torque_terms(model: ChainInertia, q: npt.ArrayLike, qd: npt.ArrayLike,

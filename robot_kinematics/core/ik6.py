@@ -33,8 +33,9 @@ from robot_kinematics.core.angles import TURN, wrap_angle, wrap_to_pi
 from robot_kinematics.core.backend import ARRAY, SCALAR
 from robot_kinematics.core.dh import compose
 from robot_kinematics.core.ik_solutions import fit_limits, IKSolutions, IKStatus
-from robot_kinematics.core.ik_solutions import not_a_transform, pose_errors, POSITION_BOUND
-from robot_kinematics.core.ik_solutions import raise_for_first, RIGIDITY_TOLERANCE, too_far
+from robot_kinematics.core.ik_solutions import not_a_transform, not_rigid, pose_columns
+from robot_kinematics.core.ik_solutions import pose_errors, POSITION_BOUND, raise_for_first
+from robot_kinematics.core.ik_solutions import too_far
 from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.planar import two_link_angles
 from robot_kinematics.core.validation import batch, finite_array
@@ -82,9 +83,9 @@ def solve_six_link_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = 
         raise_for_first(np.abs(pose[:, :3, 3]).max(axis=1) > POSITION_BOUND, too_far)
         parts = [_solve_block(arm, pose[start:start + BLOCK_SIZE], wrap, tolerance)
                  for start in range(0, pose.shape[0], BLOCK_SIZE)]
-        q, status, position_error, orientation_error, not_rigid = (
+        q, status, position_error, orientation_error, flagged = (
             np.concatenate(arrays) if len(parts) != 1 else arrays[0] for arrays in zip(*parts))
-        raise_for_first(not_rigid, not_a_transform)
+        raise_for_first(flagged, not_a_transform)
         q, status = q.reshape(lead + (N_SOLUTIONS, 6)), status.reshape(lead + (N_SOLUTIONS,))
         position_error = position_error.reshape(lead + (N_SOLUTIONS,))
         orientation_error = orientation_error.reshape(lead + (N_SOLUTIONS,))
@@ -108,7 +109,7 @@ def _solve_one(arm: SixLinkArm, pose: np.ndarray, wrap, tolerance):
     columns = [entries[i::4][:3] for i in range(4)] + [entries[12:]]
     if max(abs(entries[3]), abs(entries[7]), abs(entries[11])) > POSITION_BOUND:
         raise too_far(0)
-    if _not_rigid(*columns):
+    if not_rigid(*columns):
         raise not_a_transform(0)
     solutions, status = _eight_solutions(arm, *columns[0:4:2], columns[3], tolerance, SCALAR)
     if wrap:
@@ -119,9 +120,8 @@ def _solve_one(arm: SixLinkArm, pose: np.ndarray, wrap, tolerance):
 
 def _solve_block(arm: SixLinkArm, pose: np.ndarray, wrap, tolerance):
     """Solve a block of poses on arrays; the eight solutions stacked as (8, M) columns."""
-    entries = np.ascontiguousarray(pose.reshape(-1, 16).T)
-    columns = [entries[i:12:4] for i in range(4)] + [entries[12:]]
-    not_rigid = _not_rigid(*columns)
+    columns = pose_columns(pose)
+    flagged = not_rigid(*columns)
     solutions, statuses = _eight_solutions(arm, *columns[0:4:2], columns[3], tolerance, ARRAY)
     q = np.empty((6, N_SOLUTIONS, pose.shape[0]))
     status = np.empty((N_SOLUTIONS, pose.shape[0]), dtype=np.int8)
@@ -132,24 +132,7 @@ def _solve_block(arm: SixLinkArm, pose: np.ndarray, wrap, tolerance):
         q = wrap_to_pi(q)
     position_error, orientation_error = _residuals(arm, q, columns[:4], ARRAY)
     return (np.moveaxis(q, 0, -1).transpose(1, 0, 2), status.T, position_error.T,
-            orientation_error.T, not_rigid)
-
-
-def _not_rigid(n, o, a, p, bottom):
-    """
-    Flag the poses that are not rigid transforms within :data:`RIGIDITY_TOLERANCE`.
-
-    ``n`` and ``o`` must be unit and orthogonal and ``a = n x o``, which also
-    makes the rotation right-handed; the last row must be ``[0 0 0 1]``.
-    """
-    (nx, ny, nz), (ox, oy, oz), (ax, ay, az) = n, o, a
-    deviations = (nx * nx + ny * ny + nz * nz - 1.0, ox * ox + oy * oy + oz * oz - 1.0,
-                  nx * ox + ny * oy + nz * oz, ny * oz - nz * oy - ax,
-                  nz * ox - nx * oz - ay, nx * oy - ny * ox - az)
-    bad = (bottom[0] != 0.0) | (bottom[1] != 0.0) | (bottom[2] != 0.0) | (bottom[3] != 1.0)
-    for deviation in deviations:
-        bad = bad | (abs(deviation) > RIGIDITY_TOLERANCE)
-    return bad
+            orientation_error.T, flagged)
 
 
 def _eight_solutions(arm: SixLinkArm, n, a, p, tolerance: float, xp):

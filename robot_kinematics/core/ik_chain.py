@@ -50,8 +50,9 @@ from robot_kinematics.core.ik_parts import GEOMETRY_TOLERANCE, meeting_point, no
 from robot_kinematics.core.ik_parts import polish, rotate, targets, turn
 from robot_kinematics.core.ik_search import solve_by_search
 from robot_kinematics.core.ik_solutions import fit_limits, IKSolutions, IKStatus
-from robot_kinematics.core.ik_solutions import not_a_transform, pose_errors, POSITION_BOUND
-from robot_kinematics.core.ik_solutions import raise_for_first, RIGIDITY_TOLERANCE, too_far
+from robot_kinematics.core.ik_solutions import not_a_transform, not_rigid, pose_columns
+from robot_kinematics.core.ik_solutions import pose_errors, POSITION_BOUND, raise_for_first
+from robot_kinematics.core.ik_solutions import too_far
 from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.subproblems import cross, rotation_between, rotations_to_distance
 from robot_kinematics.core.subproblems import rotations_to_height
@@ -254,7 +255,7 @@ def _residuals(chain, q, poses):
         columns = np.moveaxis(chain_forward_kinematics(chain, q)[..., :3, :], (-2, -1), (1, 0))
     else:
         columns = compose_chain(chain, np.moveaxis(q, -1, 0))
-    goal = [[poses[:, None, i, j] for i in range(3)] for j in range(4)]
+    goal = [column[:, :, None] for column in pose_columns(poses)[:4]]
     return pose_errors(tuple(map(tuple, columns)), goal, ARRAY)
 
 
@@ -263,11 +264,7 @@ def _pairs(pairs) -> str:
 
 
 def _check_poses(poses: np.ndarray) -> None:
-    rotation = poses[:, :3, :3]
-    deviation = np.abs(rotation @ np.swapaxes(rotation, -1, -2) - np.eye(3)).max(axis=(-2, -1))
-    bad = ((deviation > RIGIDITY_TOLERANCE) | (np.linalg.det(rotation) < 0.0)
-           | (np.abs(poses[:, 3] - [0.0, 0.0, 0.0, 1.0]).max(axis=-1) > 0.0))
-    raise_for_first(bad, not_a_transform)
+    raise_for_first(not_rigid(*pose_columns(poses)), not_a_transform)
     raise_for_first(np.abs(poses[:, :3, 3]).max(axis=-1) > POSITION_BOUND, too_far)
 
 

@@ -13,8 +13,8 @@ parallel, the distance between their lines is below it (m).
 import numpy as np
 
 from robot_kinematics.core.backend import ARRAY
-from robot_kinematics.core.chain import chain_jacobian, SerialChain
-from robot_kinematics.core.subproblems import cross
+from robot_kinematics.core.chain import axis_frame, chain_jacobian, SerialChain
+from robot_kinematics.core.subproblems import cross, cross_matrix
 
 GEOMETRY_TOLERANCE = 1e-9
 """Largest ``|omega_i x omega_j|`` of parallel axes, and distance (m) of intersecting ones."""
@@ -57,20 +57,17 @@ def turn(omega, angle, v):
     .. math:: R v = v \cos\theta + (\omega \times v) \sin\theta
               + \omega (\omega \cdot v)(1 - \cos\theta)
 
-    ``omega x v`` is ``v [omega]_x^T`` (row vectors): one matrix product.
+    ``omega x v`` is ``v [-omega]_x`` (row vectors): one matrix product.
     """
-    (x, y, z), v = omega, np.asarray(v)
+    omega, v = np.asarray(omega), np.asarray(v)
     cosine, sine = ARRAY.cos_sin(np.asarray(angle)[..., None])
-    across = v @ np.array([[0.0, z, -y], [-z, 0.0, x], [y, -x, 0.0]])
+    across = v @ cross_matrix(-omega)
     return v * cosine + across * sine + np.multiply.outer((v @ omega), omega) * (1.0 - cosine)
 
 
 def normal_to(axis):
-    """Give a unit vector normal to ``axis``."""
-    normal = cross(axis, [1.0, 0.0, 0.0])
-    if np.linalg.norm(normal) < 0.5:
-        normal = cross(axis, [0.0, 1.0, 0.0])
-    return normal / np.linalg.norm(normal)
+    """Give a unit vector normal to the unit ``axis``: the first of its frame's axes."""
+    return axis_frame(np.asarray(axis, dtype=np.float64))[:, 0]
 
 
 def _pose_error(chain, q, poses):

@@ -99,6 +99,29 @@ def too_far(index: int) -> SampleError:
     return SampleError(index, f'pose {index} has a coordinate beyond {POSITION_BOUND:g} m')
 
 
+def pose_columns(poses: np.ndarray) -> list:
+    """Split (M, 4, 4) poses into their ``n, o, a, p`` columns (3, M) and last row (4, M)."""
+    entries = np.ascontiguousarray(poses.reshape(-1, 16).T)
+    return [entries[i:12:4] for i in range(4)] + [entries[12:]]
+
+
+def not_rigid(n, o, a, p, bottom):
+    """
+    Flag the poses that are not rigid transforms within :data:`RIGIDITY_TOLERANCE`.
+
+    ``n`` and ``o`` must be unit and orthogonal and ``a = n x o``, which also
+    makes the rotation right-handed; the last row must be ``[0 0 0 1]``.
+    """
+    (nx, ny, nz), (ox, oy, oz), (ax, ay, az) = n, o, a
+    deviations = (nx * nx + ny * ny + nz * nz - 1.0, ox * ox + oy * oy + oz * oz - 1.0,
+                  nx * ox + ny * oy + nz * oz, ny * oz - nz * oy - ax,
+                  nz * ox - nx * oz - ay, nx * oy - ny * ox - az)
+    bad = (bottom[0] != 0.0) | (bottom[1] != 0.0) | (bottom[2] != 0.0) | (bottom[3] != 1.0)
+    for deviation in deviations:
+        bad = bad | (abs(deviation) > RIGIDITY_TOLERANCE)
+    return bad
+
+
 def fit_limits(arm, q: np.ndarray, status: np.ndarray, seed) -> None:
     r"""
     Move each limited joint to a 2 pi-equivalent within its limits, in place.

@@ -50,6 +50,11 @@ FEW_VECTORS = 64
 (one NumPy call); above, three components written in place (less arithmetic)."""
 
 
+def cross_matrix(vectors) -> np.ndarray:
+    """Give ``[v]_x`` (..., 3, 3) of vectors (..., 3): ``a [v]_x = a x v`` (row vectors ``a``)."""
+    return np.einsum('kij,...j->...ik', LEVI_CIVITA, np.asarray(vectors, dtype=np.float64))
+
+
 def cross(a, b) -> np.ndarray:
     """Take ``a x b`` over the last axis (``numpy.cross`` costs 3x as much on small arrays)."""
     a, b = np.asarray(a), np.asarray(b)
