@@ -24,11 +24,35 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 STATES = 1000
 
 
+def iiwa14_urdf() -> str:
+    """
+    Write a 7-joint arm with the KUKA LBR iiwa 14 R820's geometry, without inertials.
+
+    Its data sheet (KUKA, LBR iiwa 7 R800 / 14 R820 specification, 2016) places the
+    shoulder's axes 2 and 3 at 360 mm above the base, the elbow's 4 and 5 at 420 mm
+    further and the wrist's 6 and 7 at 400 mm more, with the flange 126 mm beyond;
+    the axes run z, y, z, -y, z, y, z (axis 1 vertical, all on one line at zero).
+    """
+    axes = ('0 0 1', '0 1 0', '0 0 1', '0 -1 0', '0 0 1', '0 1 0', '0 0 1')
+    heights = (0.0, 0.36, 0.0, 0.42, 0.0, 0.4, 0.0, 0.126)
+    links = ''.join(f'<link name="link_{k}" />' for k in range(1, 8))
+    joints = ''.join(
+        f'<joint name="a{k + 1}" type="revolute"><parent link="{parent}" />'
+        f'<child link="link_{k + 1}" /><origin xyz="0 0 {heights[k]}" rpy="0 0 0" />'
+        f'<axis xyz="{axis}" /><limit lower="-2.9" upper="2.9" effort="300" velocity="1.5" />'
+        f'</joint>' for k, (axis, parent) in enumerate(
+            zip(axes, ['base_link'] + [f'link_{k}' for k in range(1, 7)])))
+    tool = ('<link name="tool0" /><joint name="flange" type="fixed"><parent link="link_7" />'
+            f'<child link="tool0" /><origin xyz="0 0 {heights[7]}" rpy="0 0 0" /></joint>')
+    return f'<robot name="iiwa14"><link name="base_link" />{links}{joints}{tool}</robot>'
+
+
 def with_inertials(name: str, seed: int) -> str:
     """Write the arm's URDF with a random inertial on every link and a payload beyond tool0."""
     rng = np.random.default_rng(seed)
-    text = re.sub(r'\s*<inertial>.*?</inertial>', '',
-                  (ROOT / 'urdf' / 'robots' / f'{name}.urdf').read_text(), flags=re.S)
+    text = (iiwa14_urdf() if name == 'iiwa14'
+            else (ROOT / 'urdf' / 'robots' / f'{name}.urdf').read_text())
+    text = re.sub(r'\s*<inertial>.*?</inertial>', '', text, flags=re.S)
 
     def inertial():
         root = rng.normal(size=(3, 3))
@@ -41,8 +65,10 @@ def with_inertials(name: str, seed: int) -> str:
         return (f'<inertial><origin xyz="{xyz}" rpy="{rpy}" /><mass value='
                 f'"{rng.uniform(0.5, 8.0):.6f}" /><inertia {entries} /></inertial>')
 
-    for k in range(1, 7):
+    for k in range(1, 8):
         text = text.replace(f'<link name="link_{k}">', f'<link name="link_{k}">{inertial()}')
+        text = text.replace(f'<link name="link_{k}" />',
+                            f'<link name="link_{k}">{inertial()}</link>')
     payload = (f'<link name="payload">{inertial()}</link><joint name="payload_joint" '
                f'type="fixed"><parent link="tool0" /><child link="payload" />'
                f'<origin xyz="0 0 0.05" rpy="0 0 0" /></joint></robot>')
@@ -63,8 +89,8 @@ def test_the_three_link_arm_through_its_urdf_is_the_papers_closed_form(rng):
                                    atol=1e-12, err_msg=name)
 
 
-@pytest.mark.parametrize('name, seed', [('ur5e', 1), ('puma560', 2), ('puma560', None),
-                                        ('ur5e', None)])
+@pytest.mark.parametrize('name, seed', [('ur5e', 1), ('puma560', 2), ('iiwa14', 3),
+                                        ('puma560', None), ('ur5e', None)])
 def test_every_term_equals_pinocchios_split(name, seed, rng):
     """Seeded inertials and rotors, or (seed None) the shipped URDF's published ones."""
     if seed is None:
@@ -75,25 +101,26 @@ def test_every_term_equals_pinocchios_split(name, seed, rng):
     else:
         text = with_inertials(name, seed)
         model = chain_inertia_from_urdf(text, tip='payload')
-        rotors = rng.uniform(0.0, 0.5, 6)
+        rotors = rng.uniform(0.0, 0.5, model.chain.n_joints)
         model = type(model)(model.chain, model.masses, model.centres, model.inertias,
                             tuple(rotors), model.gravity)
     pin_model = pinocchio.buildModelFromXML(text)
     pin_model.armature = rotors
     pin_model.gravity.linear = np.array(model.gravity)  # the URDF gives none: standard gravity
     data = pin_model.createData()
-    q, qd, qdd = states(rng, 6)
+    n = model.chain.n_joints
+    q, qd, qdd = states(rng, n)
     terms = chain_torque_terms(model, q, qd, qdd)
     mass = chain_mass_matrix(model, q)
-    zero = np.zeros(6)
+    zero = np.zeros(n)
     for k in range(0, STATES, 10):
         pq = configuration(pin_model, q[k])
         pin_mass = pinocchio.crba(pin_model, data, pq)
         pin_mass = np.triu(pin_mass) + np.triu(pin_mass, 1).T - np.diag(rotors)
         gravity = pinocchio.computeGeneralizedGravity(pin_model, data, pq).copy()
         velocity = pinocchio.rnea(pin_model, data, pq, qd[k], zero) - gravity
-        centripetal = sum(pinocchio.rnea(pin_model, data, pq, qd[k, j] * np.eye(6)[j], zero)
-                          - gravity for j in range(6))
+        centripetal = sum(pinocchio.rnea(pin_model, data, pq, qd[k, j] * np.eye(n)[j], zero)
+                          - gravity for j in range(n))
         np.testing.assert_allclose(mass[k], pin_mass, rtol=0, atol=1e-9)
         np.testing.assert_allclose(terms.gravity[k], gravity, rtol=0, atol=1e-9)
         np.testing.assert_allclose(terms.centripetal[k], centripetal, rtol=0, atol=1e-9)
@@ -106,7 +133,7 @@ def test_every_term_equals_pinocchios_split(name, seed, rng):
         # Pinocchio's rnea adds the armature times qdd, as the actuator term does.
         total = pinocchio.rnea(pin_model, data, pq, qd[k], qdd[k])
         np.testing.assert_allclose(terms.total[k], total, rtol=0, atol=1e-9)
-        if k < 100:  # one state alone takes the one-pass path (below ONE_PASS_BELOW)
+        if k < 100:  # one state alone, as the live path splits it
             one = chain_torque_terms(model, q[k:k + 1], qd[k:k + 1], qdd[k:k + 1])
             for got, expected in ((one.gravity, gravity), (one.centripetal, centripetal),
                                   (one.coriolis, velocity - centripetal), (one.total, total),
@@ -119,15 +146,16 @@ PUMA_560 = ROOT / 'urdf' / 'robots' / 'puma560.urdf'
 UR5E = ROOT / 'urdf' / 'robots' / 'ur5e.urdf'
 
 
-@pytest.mark.parametrize('text', [with_inertials('ur5e', 3), PUMA_560.read_text(),
-                                  UR5E.read_text()],
-                         ids=['ur5e seeded', 'puma560 published', 'ur5e published'])
+@pytest.mark.parametrize('text', [with_inertials('ur5e', 3), with_inertials('iiwa14', 4),
+                                  PUMA_560.read_text(), UR5E.read_text()],
+                         ids=['ur5e seeded', 'iiwa14 seeded', 'puma560 published',
+                              'ur5e published'])
 def test_power_balances_the_rate_of_kinetic_energy_along_a_smooth_move(text):
     """d/dt (qd^T (M + J) qd / 2) = qd . (tau - g), by central differences of a sine move."""
     model = chain_inertia_from_urdf(text)
     time = np.linspace(0.0, 2.0, 4001)
     step = time[1] - time[0]
-    phase = np.arange(6)[None, :]
+    phase = np.arange(model.chain.n_joints)[None, :]
     q = 0.8 * np.sin(1.3 * time[:, None] + phase)
     qd = 0.8 * 1.3 * np.cos(1.3 * time[:, None] + phase)
     qdd = -0.8 * 1.3 ** 2 * np.sin(1.3 * time[:, None] + phase)

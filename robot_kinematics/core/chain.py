@@ -147,14 +147,16 @@ class SerialChain:
         return np.array(omegas), np.array(points), frame @ self.tip_matrix
 
     @cached_property
+    def axis_frames(self) -> np.ndarray:
+        """Each joint's ``P_i`` (n, 3, 3): joint i's frame axes in the frame that turns about z."""
+        return np.array([axis_frame(np.array(axis)) for axis in self.axes]).reshape(-1, 3, 3)
+
+    @cached_property
     def z_matrices(self) -> np.ndarray:
         """``F_0 .. F_n`` of the module's product, an (n + 1, 4, 4) array."""
-        turns = [np.eye(4)]
-        for axis in self.axes:
-            turn = np.eye(4)
-            turn[:3, :3] = axis_frame(np.array(axis))
-            turns.append(turn)
-        turns.append(np.eye(4))
+        turns = [np.eye(4) for _ in range(self.n_joints + 2)]
+        for turn, frame in zip(turns[1:], self.axis_frames):
+            turn[:3, :3] = frame
         links = list(self.origin_matrices) + [self.tip_matrix]
         frames = np.array([turns[k].T @ link @ turns[k + 1] for k, link in enumerate(links)])
         frames[np.abs(frames) < ROUNDING] = 0.0
@@ -193,6 +195,20 @@ def compose_chain(chain: SerialChain, q: np.ndarray) -> tuple[np.ndarray, ...]:
         The columns of ``T_base_tip``.
 
     """
+    *_, (axes, position) = chain_frames(chain, q)
+    return (*axes, position)
+
+
+def chain_frames(chain: SerialChain, q: np.ndarray):
+    """
+    Yield the partial products ``F_0 R_z(q_1) ... F_{i-1} R_z(q_i)``, then the whole one.
+
+    Each is ``(columns, position)``: the x, y and z columns of its rotation and its
+    translation, (3, ...) each or (3, 1, ...) where a column does not depend on ``q``
+    (``q`` as in :func:`compose_chain`). The ith is joint i's frame as the chain turns
+    it about z: its z column is the joint's axis in the base frame, its position the
+    joint's origin.
+    """
     cos_q, sin_q = ARRAY.cos_sin_many(q)
     rotation, shift = chain.z_form[0]
     lone = (3,) + (1,) * (q.ndim - 1)
@@ -202,11 +218,12 @@ def compose_chain(chain: SerialChain, q: np.ndarray) -> tuple[np.ndarray, ...]:
         c, s = cos_q[k][None], sin_q[k][None]
         x, y, z = axes
         axes = [c * x + s * y, c * y - s * x, z]
+        yield axes, position
         rotation, shift = chain.z_form[k + 1]
         position = _sum(position, *(_product(t, axis) for t, axis in zip(shift, axes)))
         axes = [_sum(*(_product(row[j], axis) for row, axis in zip(rotation, axes)))
                 for j in range(3)]
-    return (*axes, position)
+    yield axes, position
 
 
 def _product(factor: float, column):
@@ -247,16 +264,7 @@ def chain_forward_kinematics(chain: SerialChain, q: npt.ArrayLike) -> np.ndarray
     """
     q = finite_array(q, 'q', (chain.n_joints,))
     if q[..., 0].size < FEW:
-        cos_q, sin_q = np.cos(q), np.sin(q)
-        turns = np.zeros(q.shape + (4, 4))
-        turns[..., 0, 0] = turns[..., 1, 1] = cos_q
-        turns[..., 1, 0], turns[..., 0, 1] = sin_q, -sin_q
-        turns[..., 2, 2] = turns[..., 3, 3] = 1.0
-        frames = chain.z_matrices
-        pose = frames[0]
-        for k in range(chain.n_joints):
-            pose = pose @ turns[..., k, :, :] @ frames[k + 1]
-        return pose
+        return joint_poses(chain, np.moveaxis(q, -1, 0))[-1] @ chain.z_matrices[-1]
     columns = compose_chain(chain, np.moveaxis(q, -1, 0))
     pose = np.zeros(q.shape[:-1] + (4, 4))
     for j, column in enumerate(columns):
@@ -268,6 +276,26 @@ def chain_forward_kinematics(chain: SerialChain, q: npt.ArrayLike) -> np.ndarray
 FEW = 64
 """Below this many configurations the product is taken as 4x4 matrices, each NumPy call then
 costing more than its arithmetic; above it axis by axis."""
+
+
+def joint_poses(chain: SerialChain, q: np.ndarray) -> np.ndarray:
+    """
+    Take :func:`chain_frames`' partial products as 4x4 matrices (n, ..., 4, 4), for few samples.
+
+    ``q`` (n, ...) as in :func:`compose_chain`; ``[i]`` is ``F_0 R_z(q_1) ... R_z(q_{i+1})``.
+    """
+    cos_q, sin_q = np.cos(q), np.sin(q)
+    turns = np.zeros(q.shape + (4, 4))
+    turns[..., 0, 0] = turns[..., 1, 1] = cos_q
+    turns[..., 1, 0], turns[..., 0, 1] = sin_q, -sin_q
+    turns[..., 2, 2] = turns[..., 3, 3] = 1.0
+    poses = np.empty(turns.shape)
+    pose = chain.z_matrices[0]
+    for k, frame in enumerate(chain.z_matrices[1:-1]):
+        poses[k] = pose @ turns[k]
+        pose = poses[k] @ frame
+    poses[-1] = pose @ turns[-1]
+    return poses
 
 
 def chain_jacobian(chain: SerialChain, q: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray]:

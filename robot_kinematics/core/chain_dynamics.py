@@ -14,13 +14,31 @@ the rotor inertias reflected to the joints, joint i's torque is
            + g_i
 
 (effective, coupling and actuator inertia, centripetal, Coriolis, gravity).
-Every part comes from recursive Newton-Euler passes (``rnea``) over a batch
-of cases: ``g = rnea(q, 0, 0)``; ``M qdd = rnea(q, 0, qdd) - g`` (these static
-cases skip every velocity term), its diagonal from the composite inertia
-beyond each joint; the centripetal part is ``sum_j rnea(q, qd_j e_j, 0)``
-without gravity; the Coriolis part is ``rnea(q, qd, 0)`` without gravity less
-the centripetal part. Vectorised over samples and cases at once; the joint
-frames are made once a sample.
+Every part is written in the base frame with spatial vectors about its origin
+(Featherstone, *Rigid Body Dynamics Algorithms*, 2008, ch. 2 and 6): joint i's
+axis ``S_i = (z_i, w_i)``, ``w_i = o_i x z_i`` with ``o_i`` its origin; body k's
+inertia ``I_k = (m, h, Ibar)`` (mass, first moment ``m c`` and rotational
+inertia about the base origin), the composite ``I^c_i = sum_{k >= i} I_k`` of
+the bodies beyond joint i, ``I u = (Ibar omega + h x v, m v - h x omega)`` for
+a motion ``u = (omega, v)``; ``x`` and ``x*`` are the motion and force cross
+products, ``.`` pairs a motion with a force:
+
+.. math::
+
+    M_{ij} = S_i \cdot I^c_j S_j \; (i \le j), \qquad
+    g_i = S_i \cdot I^c_i (0, -g), \qquad
+    \Gamma_{ijj} = (S_i \times S_j) \cdot I^c_{\max(i, j)} S_j
+
+(with joint j alone turning at unit rate, bodies j.. turn rigidly about S_j).
+The centripetal sum over ``j > i`` is ``S_i . sum_j qd_j^2 (S_j x* I^c_j S_j)``;
+over ``j < i``, with ``W = sum_j qd_j^2 z_j z_j^T``, ``y = sum_j qd_j^2 z_j x
+w_j`` and ``t_c = eps_cab (Ibar W)_ba`` of the composite ``(m, h, Ibar)`` of i,
+it is ``z . (t + h x y) + m w . y - (w . h) tr W + w . W h``. The velocity
+product ``h = C qd`` is the Newton-Euler pass in the base frame: ``v_k =
+sum_{l <= k} u_l``, ``u_l = S_l qd_l``, ``a_k = sum_{l <= k} v_l x u_l``,
+``f_k = I_k a_k + v_k x* I_k v_k``, ``h_i = S_i . sum_{k >= i} f_k``; the
+Coriolis part is ``h`` less the centripetal part. Vectorised over samples
+(the last axis of every array; spatial components first, joints next).
 
 Body ``i`` is the child link of joint ``i`` with everything fixed to it: links
 on fixed joints, and links beyond joints off the chain, held at zero, ride on
@@ -34,15 +52,15 @@ import math
 import numpy as np
 import numpy.typing as npt
 
-from robot_kinematics.core.chain import rotations_about, SerialChain
-from robot_kinematics.core.dynamics import joint_torque_terms, state_torque_terms, TERM_NAMES
+from robot_kinematics.core.chain import chain_frames, joint_poses, SerialChain
+from robot_kinematics.core.dynamics import joint_torque_terms, state_torque_terms
 from robot_kinematics.core.dynamics import TorqueTerms
 from robot_kinematics.core.models import ThreeLinkArm
-from robot_kinematics.core.subproblems import cross, cross_matrix
-from robot_kinematics.core.validation import rows
+from robot_kinematics.core.subproblems import LEVI_CIVITA
+from robot_kinematics.core.validation import finite_array, rows
 
 BLOCK_SIZE = 4096
-"""Samples per block (each carries n + 3 Newton-Euler cases, in two passes)."""
+"""Samples per block: a block's arrays take at most 4.3 kB a sample of a 6-joint arm."""
 
 
 @dataclass(frozen=True)
@@ -88,95 +106,136 @@ class ChainInertia:
         return self.chain.joint_names
 
     @cached_property
-    def arrays(self) -> 'BodyArrays':
-        """Give the constants of the Newton-Euler pass as arrays, made once."""
-        origins = self.chain.origin_matrices
-        axes = np.array(self.chain.axes)
-        return BodyArrays(axes, origins[:, :3, :3], cross_matrix(origins[:, :3, 3]),
-                          cross_matrix(self.centres), cross_matrix(axes), np.array(self.masses),
-                          np.swapaxes(np.array(self.inertias).reshape(-1, 3, 3), -1, -2),
-                          np.array(self.gravity))
+    def arrays(self) -> 'BodyConstants':
+        """Give the bodies' constants as arrays, made once."""
+        frames = self.chain.axis_frames  # body i in the frame its joint turns about z
+        centres = np.einsum('kba,kb->ak', frames, np.array(self.centres))
+        inertias = np.einsum('kba,kbc,kcd->adk', frames,
+                             np.array(self.inertias).reshape(-1, 3, 3), frames)
+        return BodyConstants(np.array(self.masses)[:, None], centres[..., None],
+                             inertias[..., None], np.array(self.rotor_inertias)[:, None],
+                             np.array(self.gravity)[:, None, None])
 
 
 @dataclass(frozen=True)
-class BodyArrays:
+class BodyConstants:
     """
-    A :class:`ChainInertia` as the arrays its Newton-Euler pass multiplies.
+    A :class:`ChainInertia` as arrays that broadcast over samples.
 
-    ``by_*`` are cross-product matrices (``a x v = a [v]_x``, row vectors) of
-    each origin's offset, body centre and axis; ``inertias_t`` are transposed.
-    Shapes (n, 3), (n, 3, 3) and, for ``masses``, (n,); ``gravity`` (3,).
+    Centres (3, n, 1) and inertias about them (3, 3, n, 1) are in each joint's
+    frame as :func:`~robot_kinematics.core.chain.chain_frames` turns it, about z;
+    masses and rotor inertias (n, 1), gravity (3, 1, 1).
     """
 
-    axes: np.ndarray
-    links: np.ndarray
-    by_offset: np.ndarray
-    by_centre: np.ndarray
-    by_axis: np.ndarray
     masses: np.ndarray
-    inertias_t: np.ndarray
+    centres: np.ndarray
+    inertias: np.ndarray
+    rotor_inertias: np.ndarray
     gravity: np.ndarray
 
 
-def _rnea(model: ChainInertia, rotations, qd=None, qdd=None, gravity=None):
+FEW_SAMPLES = 64
+"""Below this many samples a cross product or a sum over the joints is one NumPy call, which
+then costs more than its arithmetic; above it, one call a component or a joint."""
+
+
+def _cross(a, b):
+    """Take ``a x b`` of vectors (3, ...)."""
+    if max(a.shape[-1], b.shape[-1]) < FEW_SAMPLES:
+        return np.einsum('ijk,j...,k...->i...', LEVI_CIVITA, a, b)
+    product = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    for i, (j, k) in enumerate(((1, 2), (2, 0), (0, 1))):
+        np.subtract(a[j] * b[k], a[k] * b[j], out=product[i])
+    return product
+
+
+def _dot(a, b):
+    """Take ``a . b`` of vectors (3, ...)."""
+    if max(a.shape[-1], b.shape[-1]) < FEW_SAMPLES:
+        return np.einsum('i...,i...->...', a, b)
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def _times(matrix, vector):
+    """Multiply matrices (3, 3, ...) by vectors (3, ...)."""
+    if max(matrix.shape[-1], vector.shape[-1]) < FEW_SAMPLES:
+        return np.einsum('ij...,j...->i...', matrix, vector)
+    return matrix[:, 0] * vector[0] + matrix[:, 1] * vector[1] + matrix[:, 2] * vector[2]
+
+
+def _momentum(inertia, motion):
+    """Take ``I u = (Ibar omega + h x v, m v - h x omega)`` of ``I = (m, h, Ibar)``."""
+    mass, moment, rotational = inertia
+    omega, v = motion
+    return _times(rotational, omega) + _cross(moment, v), mass * v - _cross(moment, omega)
+
+
+def _force_cross(motion, force):
+    """Take ``u x* f = (omega x n + v x f, omega x f)``."""
+    (omega, v), (n, f) = motion, force
+    return _cross(omega, n) + _cross(v, f), _cross(omega, f)
+
+
+def _motion_cross(a, b):
+    """Take ``a x b = (omega_a x omega_b, omega_a x v_b + v_a x omega_b)`` of motions."""
+    return _cross(a[0], b[0]), _cross(a[0], b[1]) + _cross(a[1], b[0])
+
+
+def _power(motion, force):
+    """Pair a motion with a force: ``omega . n + v . f``."""
+    return _dot(motion[0], force[0]) + _dot(motion[1], force[1])
+
+
+def _outward(values):
+    """Sum over the joints (axis -2) from the base: entry k holds ``sum_{l <= k}``."""
+    if values.shape[-1] < FEW_SAMPLES:
+        return np.cumsum(values, axis=-2)
+    total = values.copy()
+    for k in range(1, values.shape[-2]):
+        np.add(total[..., k - 1, :], values[..., k, :], out=total[..., k, :])
+    return total
+
+
+def _inward(values):
+    """Sum over the joints (axis -2) from the tip: entry k holds ``sum_{l >= k}``."""
+    if values.shape[-1] < FEW_SAMPLES:
+        return np.flip(np.cumsum(np.flip(values, -2), axis=-2), -2)
+    total = values.copy()
+    for k in reversed(range(values.shape[-2] - 1)):
+        np.add(total[..., k + 1, :], values[..., k, :], out=total[..., k, :])
+    return total
+
+
+def _spatial(model: ChainInertia, q: np.ndarray):
     """
-    Inverse dynamics of C cases of S samples: torques (C, S, n).
+    Find the joints' axes and the bodies' inertias of samples ``q`` (n, S), base frame.
 
-    ``rotations`` (S, n, 3, 3) are each joint's frame in the one before at the
-    samples' ``q`` (:func:`_joint_frames`); ``qd`` and ``qdd`` (C, S, n) or None
-    for zero, ``gravity`` (C,) flags the cases that feel it (None: none do).
-    The bodies' velocities and accelerations run outwards in each body's frame,
-    the forces back inwards; joint i's torque is its axis' share of the moment.
-    Without ``qd`` every velocity term is left out, not computed as zero. A
-    cross product with a constant vector ``c`` is the product with its matrix,
-    ``a x c = a [c]_x`` (row vectors).
+    Returns the axes ``(z, w)`` (3, n, S) each and the inertias ``(m, h, Ibar)``
+    of the bodies and of the composites, in the shapes (n, 1), (3, n, S) and
+    (3, 3, n, S). A body's rotational inertia about the base origin is
+    ``R I R^T + m (|c|^2 1 - c c^T)`` with ``R`` its frame and ``c`` its centre.
     """
-    bodies = model.arrays
-    n = model.chain.n_joints
-    cases = len(next(x for x in (qd, qdd, gravity) if x is not None))
-    shape = (cases, rotations.shape[0], 3)
-    axes, offsets, by_centre = bodies.axes, bodies.by_offset, bodies.by_centre
-    omega, alpha = np.zeros(shape), np.zeros(shape)
-    linear = (np.zeros(shape) if gravity is None
-              else np.broadcast_to(np.where(gravity[:, None, None], -bodies.gravity, 0.0), shape))
-    forces, moments = [], []
-    for i in range(n):
-        into = rotations[:, i]  # frame i in the base-ward frame: its transpose takes vectors in
-        step = linear + alpha @ offsets[i]
-        if qd is not None:
-            step = step + cross(omega, omega @ offsets[i])
-        linear = np.einsum('sba,csb->csa', into, step)
-        alpha = np.einsum('sba,csb->csa', into, alpha)
-        if qd is not None:
-            omega = np.einsum('sba,csb->csa', into, omega)
-            alpha = alpha + (omega @ bodies.by_axis[i]) * qd[..., i, None]
-            omega = omega + axes[i] * qd[..., i, None]
-        if qdd is not None:
-            alpha = alpha + axes[i] * qdd[..., i, None]
-        centre_acceleration = linear + alpha @ by_centre[i]
-        moment = alpha @ bodies.inertias_t[i]
-        if qd is not None:
-            centre_acceleration = centre_acceleration + cross(omega, omega @ by_centre[i])
-            moment = moment + cross(omega, omega @ bodies.inertias_t[i])
-        forces.append(bodies.masses[i] * centre_acceleration)
-        moments.append(moment)
-    torque = np.empty(shape[:2] + (n,))
-    force, moment = np.zeros(shape), np.zeros(shape)
-    for i in reversed(range(n)):
-        if i + 1 < n:
-            outward = rotations[:, i + 1]
-            force = np.einsum('sab,csb->csa', outward, force)
-            moment = np.einsum('sab,csb->csa', outward, moment) - force @ offsets[i + 1]
-        moment = moment + moments[i] - forces[i] @ by_centre[i]
-        force = force + forces[i]
-        torque[..., i] = moment @ axes[i]
-    return torque
-
-
-def _joint_frames(model: ChainInertia, q: np.ndarray) -> np.ndarray:
-    """Each joint's frame in the one before, ``origin_i R(a_i, q_i)``: (S, n, 3, 3) of (S, n)."""
-    bodies = model.arrays
-    return np.einsum('iab,kibc->kiac', bodies.links, rotations_about(bodies.axes, q))
+    constants = model.arrays
+    n, samples = q.shape
+    if samples < FEW_SAMPLES:  # (n, S, 4, 4) to the x, y, z columns and origin of each frame
+        frames = np.moveaxis(joint_poses(model.chain, q)[..., :3, :], (2, 3), (1, 0))
+    else:
+        frames = np.empty((4, 3, n, samples))
+        for k, (columns, origin) in zip(range(n), chain_frames(model.chain, q)):
+            for j, column in enumerate(columns):
+                frames[j, :, k] = column
+            frames[3, :, k] = origin
+    rotations, origins, z = frames[:3], frames[3], frames[2]
+    centres = origins + _times(np.moveaxis(rotations, 0, 1), constants.centres)
+    turned = [_times(np.moveaxis(rotations, 0, 1), constants.inertias[:, j]) for j in range(3)]
+    mass = constants.masses
+    rotational = sum(turned[j][:, None] * rotations[j][None] for j in range(3))
+    rotational -= mass * centres[:, None] * centres[None]
+    radius_squared = mass * _dot(centres, centres)
+    for a in range(3):
+        rotational[a, a] += radius_squared
+    bodies = (mass, mass * centres, rotational)
+    return (z, _cross(origins, z)), bodies, tuple(_inward(part) for part in bodies)
 
 
 def chain_torque_terms(model: ChainInertia, q: npt.ArrayLike, qd: npt.ArrayLike,
@@ -203,96 +262,74 @@ def chain_torque_terms(model: ChainInertia, q: npt.ArrayLike, qd: npt.ArrayLike,
     if not len(q) == len(qd) == len(qdd):
         raise ValueError(f'q, qd and qdd must hold as many samples, got {len(q)}, {len(qd)} '
                          f'and {len(qdd)}')
-    parts = [_terms_block(model, q[s:s + BLOCK_SIZE], qd[s:s + BLOCK_SIZE],
-                          qdd[s:s + BLOCK_SIZE]) for s in range(0, len(q), BLOCK_SIZE)]
-    return TorqueTerms(*(np.concatenate(arrays) for arrays in zip(*parts)))
+    terms = np.empty((6,) + q.shape)
+    for s in range(0, len(q), BLOCK_SIZE):
+        block = slice(s, s + BLOCK_SIZE)
+        for term, values in zip(terms, _terms_block(model, q[block].T, qd[block].T,
+                                                    qdd[block].T)):
+            term[block] = values.T
+    return TorqueTerms(*terms)
 
 
 def _terms_block(model, q, qd, qdd):
+    """Split samples (n, S) into the six terms of the module docstring, (n, S) each."""
+    axes, bodies, composite = _spatial(model, q)
+    carried = _momentum(composite, axes)  # I^c_i S_i: its pairing with S_j is M_ji, j <= i
+    centripetal = _centripetal(axes, composite, carried, qd * qd)
+    return (_power(axes, carried) * qdd, _coupling(axes, carried, qdd),
+            model.arrays.rotor_inertias * qdd, centripetal,
+            _velocity_product(axes, bodies, qd) - centripetal,
+            _gravity(axes, composite, model.arrays.gravity))
+
+
+def _coupling(axes, carried, qdd):
     """
-    Split samples (S, n) into the six terms.
+    Find ``sum_{j != i} M_ij qdd_j``.
 
-    Moving cases (no acceleration, no gravity): ``qd_j e_j`` each, whose sum
-    is the centripetal part, and ``qd``, the whole velocity product. Static
-    cases (no velocity): gravity ``g`` and ``g + M qdd``, with the diagonal of
-    ``M`` from the composite inertias (:func:`_inertia_diagonal`), in a pass
-    that leaves out every velocity term. Below :data:`ONE_PASS_BELOW` samples,
-    where NumPy calls cost more than arithmetic, one pass takes gravity, the n
-    columns of ``M`` (unit accelerations) and the moving cases together.
+    It is ``S_i . sum_{j > i} qdd_j I^c_j S_j + I^c_i S_i . sum_{j < i} qdd_j S_j``.
     """
-    samples, n = q.shape
-    eye = np.eye(n)
-    frames = _joint_frames(model, q)
-    rates = np.empty((n + 1, samples, n))
-    rates[:n] = eye[:, None, :] * qd[None]
-    rates[n] = qd
-    if samples < ONE_PASS_BELOW:
-        units = np.broadcast_to(eye[:, None, :], (n, samples, n))
-        still = np.zeros((n + 1, samples, n))
-        torque = _rnea(model, frames, qd=np.concatenate([still, rates]),
-                       qdd=np.concatenate([still[:1], units, still]),
-                       gravity=np.arange(2 * n + 2) == 0)
-        gravity, moving = torque[0], torque[n + 1:]
-        mass = np.moveaxis(torque[1:n + 1], 0, -1)  # (S, n, n), column j from case 1 + j
-        effective = np.einsum('kii->ki', mass) * qdd
-        coupling = np.einsum('kij,kj->ki', mass, qdd) - effective
-    else:
-        gravity, loaded = _rnea(model, frames, qdd=np.stack([np.zeros_like(qdd), qdd]),
-                                gravity=np.ones(2, dtype=bool))
-        moving = _rnea(model, frames, qd=rates)
-        effective = _inertia_diagonal(model, frames) * qdd
-        coupling = loaded - gravity - effective
-    actuator = np.array(model.rotor_inertias) * qdd
-    centripetal = moving[:n].sum(axis=0)
-    coriolis = moving[n] - centripetal
-    return effective, coupling, actuator, centripetal, coriolis, gravity
+    beyond = tuple(_inward(part * qdd) - part * qdd for part in carried)
+    before = tuple(_outward(part * qdd) - part * qdd for part in axes)
+    return _power(axes, beyond) + _power(before, carried)
 
 
-ONE_PASS_BELOW = 32
-"""Samples below which one Newton-Euler pass takes every case, the columns of ``M`` among them."""
+def _gravity(axes, composite, gravity):
+    """Find ``g_i = S_i . I^c_i (0, -g) = -(z . (h x g) + m w . g)``."""
+    (z, w), (mass, moment, _) = axes, composite
+    return -(_dot(z, _cross(moment, gravity)) + mass * _dot(w, gravity))
 
 
-def _inertia_diagonal(model: ChainInertia, frames: np.ndarray) -> np.ndarray:
-    r"""
-    Find ``M_ii`` (S, n): the inertia of bodies i..n, rigid, about joint i's axis.
+def _centripetal(axes, composite, carried, rates_squared):
+    """Find ``sum_j Gamma_ijj qd_j^2``: joints beyond i, then those before (module docstring)."""
+    (z, w), (mass, moment, rotational) = axes, composite
+    turning = tuple(part * rates_squared for part in _force_cross(axes, carried))
+    beyond = _power(axes, tuple(_inward(part) - part for part in turning))
+    spread = z[:, None] * z[None] * rates_squared
+    spread = _outward(spread) - spread  # W
+    offset = _cross(z, w) * rates_squared
+    offset = _outward(offset) - offset  # y
+    product = sum(rotational[:, d][:, None] * spread[d][None] for d in range(3))  # Ibar W
+    spin = np.stack([product[2, 1] - product[1, 2], product[0, 2] - product[2, 0],
+                     product[1, 0] - product[0, 1]])  # t
+    before = (_dot(z, spin + _cross(moment, offset)) + mass * _dot(w, offset)
+              - _dot(w, moment) * (spread[0, 0] + spread[1, 1] + spread[2, 2])
+              + _dot(w, _times(spread, moment)))
+    return beyond + before
 
-    .. math:: M_{ii} = a_i^T J_i a_i, \quad
-              J_i = \sum_{k \ge i} I_k + m_k (|r_k|^2 \mathbb{1} - r_k r_k^T)
 
-    with ``r_k`` body k's centre from joint i's origin, in frame i. Inwards from
-    the tip, the bodies beyond i keep their mass ``m``, first moment ``h`` and
-    ``J`` about the next origin; moved by ``R`` and ``p`` (that origin in frame
-    i), with ``g = R h``: ``h -> m p + g`` and ``J -> R J R^T + m (|p|^2 1 - p p^T)
-    + 2 (p . g) 1 - p g^T - g p^T``.
-    """
-    bodies = model.arrays
-    n, samples = model.chain.n_joints, frames.shape[0]
-    offsets = model.chain.origin_matrices[:, :3, 3]
-    centres = np.array(model.centres)
-    eye = np.eye(3)
-    own = [bodies.inertias_t[i].T + bodies.masses[i] * (
-        centres[i] @ centres[i] * eye - np.outer(centres[i], centres[i])) for i in range(n)]
-    diagonal = np.empty((samples, n))
-    mass, moment, inertia = 0.0, np.zeros((samples, 3)), np.zeros((samples, 3, 3))
-    for i in reversed(range(n)):
-        if i + 1 < n:
-            turn, p = frames[:, i + 1], offsets[i + 1]
-            g = np.einsum('sab,sb->sa', turn, moment)
-            inertia = (turn @ inertia @ np.swapaxes(turn, -1, -2)
-                       + mass * (p @ p * eye - np.outer(p, p))
-                       + 2.0 * (g @ p)[:, None, None] * eye
-                       - p[:, None] * g[:, None, :] - g[:, :, None] * p)
-            moment = mass * p + g
-        mass = mass + bodies.masses[i]
-        moment = moment + bodies.masses[i] * centres[i]
-        inertia = inertia + own[i]
-        diagonal[:, i] = np.einsum('a,sab,b->s', bodies.axes[i], inertia, bodies.axes[i])
-    return diagonal
+def _velocity_product(axes, bodies, qd):
+    """Find ``C qd``: the module docstring's Newton-Euler pass with ``qdd = 0``, no gravity."""
+    rates = tuple(part * qd for part in axes)
+    velocities = tuple(_outward(part) for part in rates)
+    accelerations = tuple(_outward(part) for part in _motion_cross(velocities, rates))
+    forces = zip(_momentum(bodies, accelerations),
+                 _force_cross(velocities, _momentum(bodies, velocities)))
+    return _power(axes, tuple(_inward(a + b) for a, b in forces))
 
 
 def torque_terms(model: ChainInertia | ThreeLinkArm, q, qd, qdd) -> TorqueTerms:
     """
-    Split the torques of samples (N, n) of any arm: the 3-link arm's closed form, else RNEA.
+    Split the torques of samples (N, n) of any arm: the 3-link arm's closed form, else the chain's.
 
     As :func:`chain_torque_terms`, and for a
     :class:`~robot_kinematics.core.models.ThreeLinkArm` as
@@ -312,15 +349,21 @@ def state_terms(model: ChainInertia | ThreeLinkArm, q, qd, qdd) -> tuple[tuple[f
     """
     if isinstance(model, ThreeLinkArm):
         return state_torque_terms(model, q, qd, qdd)
-    terms = chain_torque_terms(model, [q], [qd], [qdd])
-    return tuple(tuple(getattr(terms, name)[0].tolist()) for name in TERM_NAMES) + (
-        tuple(terms.total[0].tolist()),)
+    n = model.chain.n_joints
+    state = [finite_array(values, name, (n,)) for values, name in ((q, 'q'), (qd, 'qd'),
+                                                                   (qdd, 'qdd'))]
+    if any(values.ndim != 1 for values in state):
+        raise ValueError(f'one state is {n} floats each of q, qd and qdd')
+    terms = _terms_block(model, *(values[:, None] for values in state))
+    return tuple(tuple(term[:, 0].tolist()) for term in terms) + (
+        tuple(sum(terms)[:, 0].tolist()),)
 
 
 def chain_mass_matrix(model: ChainInertia, q: npt.ArrayLike) -> np.ndarray:
     """Find the joint-space inertia matrices ``M(q)`` (N, n, n), kg m^2 (rotors left out)."""
-    n = model.chain.n_joints
-    q = rows(q, 'q', n)
-    accelerations = np.broadcast_to(np.eye(n)[:, None, :], (n, len(q), n))
-    torque = _rnea(model, _joint_frames(model, q), qdd=accelerations)  # (n, S, n): column j
-    return np.moveaxis(torque, 0, -1)
+    q = rows(q, 'q', model.chain.n_joints)
+    axes, _, composite = _spatial(model, q.T)
+    carried = _momentum(composite, axes)
+    upper = np.triu(np.moveaxis(_power(tuple(part[:, :, None] for part in axes),
+                                       tuple(part[:, None] for part in carried)), -1, 0))
+    return upper + np.triu(upper, 1).swapaxes(-1, -2)
