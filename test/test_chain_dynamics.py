@@ -15,6 +15,7 @@ import numpy as np
 import pinocchio
 import pytest
 from robot_kinematics.core.chain_dynamics import chain_mass_matrix, chain_torque_terms
+from robot_kinematics.core.chain_dynamics import state_terms
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.urdf_chain import chain_inertia_from_urdf
@@ -133,13 +134,15 @@ def test_every_term_equals_pinocchios_split(name, seed, rng):
         # Pinocchio's rnea adds the armature times qdd, as the actuator term does.
         total = pinocchio.rnea(pin_model, data, pq, qd[k], qdd[k])
         np.testing.assert_allclose(terms.total[k], total, rtol=0, atol=1e-9)
-        if k < 100:  # one state alone, as the live path splits it
+        if k < 100:  # one state alone, in a batch and on floats, as the live path splits it
             one = chain_torque_terms(model, q[k:k + 1], qd[k:k + 1], qdd[k:k + 1])
-            for got, expected in ((one.gravity, gravity), (one.centripetal, centripetal),
-                                  (one.coriolis, velocity - centripetal), (one.total, total),
-                                  (one.coupling_inertia,
-                                   pin_mass @ qdd[k] - np.diag(pin_mass) * qdd[k])):
-                np.testing.assert_allclose(got[0], expected, rtol=0, atol=1e-9)
+            live = state_terms(model, q[k].tolist(), qd[k].tolist(), qdd[k].tolist())
+            for got, expected in ((one.gravity[0], gravity), (one.centripetal[0], centripetal),
+                                  (one.coriolis[0], velocity - centripetal), (one.total[0], total),
+                                  (one.coupling_inertia[0],
+                                   pin_mass @ qdd[k] - np.diag(pin_mass) * qdd[k]),
+                                  (live[3], centripetal), (live[5], gravity), (live[6], total)):
+                np.testing.assert_allclose(got, expected, rtol=0, atol=1e-9)
 
 
 PUMA_560 = ROOT / 'urdf' / 'robots' / 'puma560.urdf'
