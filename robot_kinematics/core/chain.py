@@ -275,7 +275,8 @@ def chain_forward_kinematics(chain: SerialChain, q: npt.ArrayLike) -> np.ndarray
 
 FEW = 64
 """Below this many configurations the product is taken as 4x4 matrices, each NumPy call then
-costing more than its arithmetic; above it axis by axis."""
+costing more than its arithmetic; above it axis by axis. ``chain_dynamics`` takes its few-sample
+path (one call a dot product, matrix product or sum over the joints) below it too."""
 
 
 def joint_poses(chain: SerialChain, q: np.ndarray) -> np.ndarray:

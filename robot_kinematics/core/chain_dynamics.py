@@ -52,11 +52,11 @@ import math
 import numpy as np
 import numpy.typing as npt
 
-from robot_kinematics.core.chain import chain_frames, joint_poses, SerialChain
+from robot_kinematics.core.chain import chain_frames, FEW, joint_poses, SerialChain
 from robot_kinematics.core.dynamics import joint_torque_terms, state_torque_terms
 from robot_kinematics.core.dynamics import TorqueTerms
 from robot_kinematics.core.models import ThreeLinkArm
-from robot_kinematics.core.subproblems import LEVI_CIVITA
+from robot_kinematics.core.subproblems import cross
 from robot_kinematics.core.validation import finite_array, rows
 
 BLOCK_SIZE = 4096
@@ -134,31 +134,21 @@ class BodyConstants:
     gravity: np.ndarray
 
 
-FEW_SAMPLES = 64
-"""Below this many samples a cross product or a sum over the joints is one NumPy call, which
-then costs more than its arithmetic; above it, one call a component or a joint."""
-
-
 def _cross(a, b):
     """Take ``a x b`` of vectors (3, ...)."""
-    if max(a.shape[-1], b.shape[-1]) < FEW_SAMPLES:
-        return np.einsum('ijk,j...,k...->i...', LEVI_CIVITA, a, b)
-    product = np.empty(np.broadcast_shapes(a.shape, b.shape))
-    for i, (j, k) in enumerate(((1, 2), (2, 0), (0, 1))):
-        np.subtract(a[j] * b[k], a[k] * b[j], out=product[i])
-    return product
+    return cross(a, b, axis=0)
 
 
 def _dot(a, b):
     """Take ``a . b`` of vectors (3, ...)."""
-    if max(a.shape[-1], b.shape[-1]) < FEW_SAMPLES:
+    if max(a.shape[-1], b.shape[-1]) < FEW:
         return np.einsum('i...,i...->...', a, b)
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
 def _times(matrix, vector):
     """Multiply matrices (3, 3, ...) by vectors (3, ...)."""
-    if max(matrix.shape[-1], vector.shape[-1]) < FEW_SAMPLES:
+    if max(matrix.shape[-1], vector.shape[-1]) < FEW:
         return np.einsum('ij...,j...->i...', matrix, vector)
     return matrix[:, 0] * vector[0] + matrix[:, 1] * vector[1] + matrix[:, 2] * vector[2]
 
@@ -188,7 +178,7 @@ def _power(motion, force):
 
 def _outward(values):
     """Sum over the joints (axis -2) from the base: entry k holds ``sum_{l <= k}``."""
-    if values.shape[-1] < FEW_SAMPLES:
+    if values.shape[-1] < FEW:
         return np.cumsum(values, axis=-2)
     total = values.copy()
     for k in range(1, values.shape[-2]):
@@ -198,7 +188,7 @@ def _outward(values):
 
 def _inward(values):
     """Sum over the joints (axis -2) from the tip: entry k holds ``sum_{l >= k}``."""
-    if values.shape[-1] < FEW_SAMPLES:
+    if values.shape[-1] < FEW:
         return np.flip(np.cumsum(np.flip(values, -2), axis=-2), -2)
     total = values.copy()
     for k in reversed(range(values.shape[-2] - 1)):
@@ -217,7 +207,7 @@ def _spatial(model: ChainInertia, q: np.ndarray):
     """
     constants = model.arrays
     n, samples = q.shape
-    if samples < FEW_SAMPLES:  # (n, S, 4, 4) to the x, y, z columns and origin of each frame
+    if samples < FEW:  # (n, S, 4, 4) to the x, y, z columns and origin of each frame
         frames = np.moveaxis(joint_poses(model.chain, q)[..., :3, :], (2, 3), (1, 0))
     else:
         frames = np.empty((4, 3, n, samples))
@@ -225,9 +215,10 @@ def _spatial(model: ChainInertia, q: np.ndarray):
             for j, column in enumerate(columns):
                 frames[j, :, k] = column
             frames[3, :, k] = origin
-    rotations, origins, z = frames[:3], frames[3], frames[2]
-    centres = origins + _times(np.moveaxis(rotations, 0, 1), constants.centres)
-    turned = [_times(np.moveaxis(rotations, 0, 1), constants.inertias[:, j]) for j in range(3)]
+    rotations, origins, z = frames[:3], frames[3], frames[2]  # rotations[j] is column j
+    matrices = np.moveaxis(rotations, 0, 1)
+    centres = origins + _times(matrices, constants.centres)
+    turned = [_times(matrices, constants.inertias[:, j]) for j in range(3)]
     mass = constants.masses
     rotational = sum(turned[j][:, None] * rotations[j][None] for j in range(3))
     rotational -= mass * centres[:, None] * centres[None]

@@ -55,14 +55,16 @@ def cross_matrix(vectors) -> np.ndarray:
     return np.einsum('kij,...j->...ik', LEVI_CIVITA, np.asarray(vectors, dtype=np.float64))
 
 
-def cross(a, b) -> np.ndarray:
-    """Take ``a x b`` over the last axis (``numpy.cross`` costs 3x as much on small arrays)."""
+def cross(a, b, axis: int = -1) -> np.ndarray:
+    """Take ``a x b`` over ``axis``, the last or the first (``numpy.cross`` costs 3x as much)."""
     a, b = np.asarray(a), np.asarray(b)
     if max(a.size, b.size) <= 3 * FEW_VECTORS:
-        return np.einsum('ijk,...j,...k->...i', LEVI_CIVITA, a, b)
+        return np.einsum('ijk,...j,...k->...i' if axis == -1 else 'ijk,j...,k...->i...',
+                         LEVI_CIVITA, a, b)
     product = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    a, b, components = (np.moveaxis(x, axis, 0) for x in (a, b, product))
     for i, (j, k) in enumerate(((1, 2), (2, 0), (0, 1))):
-        np.subtract(a[..., j] * b[..., k], a[..., k] * b[..., j], out=product[..., i])
+        np.subtract(a[j] * b[k], a[k] * b[j], out=components[i])
     return product
 
 
