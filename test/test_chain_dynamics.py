@@ -15,7 +15,7 @@ import numpy as np
 import pinocchio
 import pytest
 from robot_kinematics.core.chain_dynamics import chain_mass_matrix, chain_torque_terms
-from robot_kinematics.core.chain_dynamics import state_terms
+from robot_kinematics.core.chain_state import state_terms
 from robot_kinematics.core.dynamics import joint_torque_terms, TERM_NAMES
 from robot_kinematics.core.models import ThreeLinkArm
 from robot_kinematics.core.urdf_chain import chain_inertia_from_urdf
@@ -134,14 +134,17 @@ def test_every_term_equals_pinocchios_split(name, seed, rng):
         # Pinocchio's rnea adds the armature times qdd, as the actuator term does.
         total = pinocchio.rnea(pin_model, data, pq, qd[k], qdd[k])
         np.testing.assert_allclose(terms.total[k], total, rtol=0, atol=1e-9)
-        if k < 100:  # one state alone, in a batch and on floats, as the live path splits it
+        coupling = pin_mass @ qdd[k] - np.diag(pin_mass) * qdd[k]
+        # One state alone on the live path (vectorised over joints): every term
+        live = state_terms(model, q[k].tolist(), qd[k].tolist(), qdd[k].tolist())
+        for got, expected in zip(live, (np.diag(pin_mass) * qdd[k], coupling, rotors * qdd[k],
+                                        centripetal, velocity - centripetal, gravity, total)):
+            np.testing.assert_allclose(got, expected, rtol=0, atol=1e-9)
+        if k < 100:  # and as a batch of one
             one = chain_torque_terms(model, q[k:k + 1], qd[k:k + 1], qdd[k:k + 1])
-            live = state_terms(model, q[k].tolist(), qd[k].tolist(), qdd[k].tolist())
             for got, expected in ((one.gravity[0], gravity), (one.centripetal[0], centripetal),
                                   (one.coriolis[0], velocity - centripetal), (one.total[0], total),
-                                  (one.coupling_inertia[0],
-                                   pin_mass @ qdd[k] - np.diag(pin_mass) * qdd[k]),
-                                  (live[3], centripetal), (live[5], gravity), (live[6], total)):
+                                  (one.coupling_inertia[0], coupling)):
                 np.testing.assert_allclose(got, expected, rtol=0, atol=1e-9)
 
 
@@ -169,3 +172,13 @@ def test_power_balances_the_rate_of_kinetic_energy_along_a_smooth_move(text):
     rate = (energy[2:] - energy[:-2]) / (2 * step)
     np.testing.assert_allclose(rate, power[1:-1], rtol=0,
                                atol=1e-5 * np.abs(power).max())
+
+
+def test_one_state_is_refused_with_a_reason_when_it_is_not_one_finite_state():
+    model = chain_inertia_from_urdf(UR5E.read_text())
+    rest = [0.0] * 6
+    for bad, reason in (([0.0] * 5, r'qd must have shape \(\.\.\., 6\)'),
+                        ([0.0] * 5 + [np.nan], 'qd contains NaN'),
+                        ([rest, rest], 'one state is 6 floats')):
+        with pytest.raises(ValueError, match=reason):
+            state_terms(model, rest, bad, rest)

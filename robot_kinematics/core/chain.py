@@ -283,19 +283,20 @@ def joint_poses(chain: SerialChain, q: np.ndarray) -> np.ndarray:
     """
     Take :func:`chain_frames`' partial products as 4x4 matrices (n, ..., 4, 4), for few samples.
 
-    ``q`` (n, ...) as in :func:`compose_chain`; ``[i]`` is ``F_0 R_z(q_1) ... R_z(q_{i+1})``.
+    ``q`` (n, ...) as in :func:`compose_chain`; ``[i]`` is ``F_0 R_z(q_1) ... R_z(q_{i+1})``,
+    the product of the factors ``F_k R_z(q_{k+1})`` summed up in log2(n) steps (a prefix
+    product by doubling, about ten NumPy calls for any n).
     """
     cos_q, sin_q = np.cos(q), np.sin(q)
     turns = np.zeros(q.shape + (4, 4))
     turns[..., 0, 0] = turns[..., 1, 1] = cos_q
     turns[..., 1, 0], turns[..., 0, 1] = sin_q, -sin_q
     turns[..., 2, 2] = turns[..., 3, 3] = 1.0
-    poses = np.empty(turns.shape)
-    pose = chain.z_matrices[0]
-    for k, frame in enumerate(chain.z_matrices[1:-1]):
-        poses[k] = pose @ turns[k]
-        pose = poses[k] @ frame
-    poses[-1] = pose @ turns[-1]
+    poses = chain.z_matrices[:-1].reshape((len(q),) + (1,) * (q.ndim - 1) + (4, 4)) @ turns
+    step = 1
+    while step < len(q):
+        poses[step:] = poses[:-step] @ poses[step:]
+        step *= 2
     return poses
 
 

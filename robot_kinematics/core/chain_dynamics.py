@@ -53,11 +53,11 @@ import numpy as np
 import numpy.typing as npt
 
 from robot_kinematics.core.chain import chain_frames, FEW, joint_poses, SerialChain
-from robot_kinematics.core.dynamics import joint_torque_terms, state_torque_terms
+from robot_kinematics.core.dynamics import joint_torque_terms
 from robot_kinematics.core.dynamics import TorqueTerms
 from robot_kinematics.core.models import ThreeLinkArm
-from robot_kinematics.core.subproblems import cross
-from robot_kinematics.core.validation import finite_array, rows
+from robot_kinematics.core.subproblems import cross, cross_matrix
+from robot_kinematics.core.validation import rows
 
 BLOCK_SIZE = 4096
 """Samples per block: a block's arrays take at most 4.3 kB a sample of a 6-joint arm."""
@@ -115,6 +115,25 @@ class ChainInertia:
         return BodyConstants(np.array(self.masses)[:, None], centres[..., None],
                              inertias[..., None], np.array(self.rotor_inertias)[:, None],
                              np.array(self.gravity)[:, None, None])
+
+    @cached_property
+    def local_inertias(self) -> np.ndarray:
+        """
+        Give each body's spatial inertia about its joint's origin, in that joint's frame.
+
+        ``[[Ibar, [h]x], [-[h]x, m 1]]`` (n, 6, 6) with ``h = m c`` and ``Ibar = I_c + m
+        (|c|^2 1 - c c^T)``, in the frames of :attr:`arrays`.
+        """
+        constants = self.arrays
+        masses, centres = constants.masses[:, 0], constants.centres[..., 0].T
+        moments = cross_matrix(masses[:, None] * centres)
+        inertias = np.zeros((len(masses), 6, 6))
+        inertias[:, :3, :3] = np.moveaxis(constants.inertias[..., 0], -1, 0) + masses[
+            :, None, None] * (np.einsum('ka,ka->k', centres, centres)[:, None, None] * np.eye(3)
+                              - centres[:, :, None] * centres[:, None, :])
+        inertias[:, :3, 3:], inertias[:, 3:, :3] = moments, -moments
+        inertias[:, 3:, 3:] = masses[:, None, None] * np.eye(3)
+        return inertias
 
 
 @dataclass(frozen=True)
@@ -329,25 +348,6 @@ def torque_terms(model: ChainInertia | ThreeLinkArm, q, qd, qdd) -> TorqueTerms:
     if isinstance(model, ThreeLinkArm):
         return joint_torque_terms(model, q, qd, qdd)
     return chain_torque_terms(model, q, qd, qdd)
-
-
-def state_terms(model: ChainInertia | ThreeLinkArm, q, qd, qdd) -> tuple[tuple[float, ...], ...]:
-    """
-    Split the torque of one state (n floats each) of any arm: the six terms, then the total.
-
-    As :func:`~robot_kinematics.core.dynamics.state_torque_terms` (Python floats, for a live
-    robot), which serves the 3-link arm; a chain takes one sample of :func:`chain_torque_terms`.
-    """
-    if isinstance(model, ThreeLinkArm):
-        return state_torque_terms(model, q, qd, qdd)
-    n = model.chain.n_joints
-    state = [finite_array(values, name, (n,)) for values, name in ((q, 'q'), (qd, 'qd'),
-                                                                   (qdd, 'qdd'))]
-    if any(values.ndim != 1 for values in state):
-        raise ValueError(f'one state is {n} floats each of q, qd and qdd')
-    terms = _terms_block(model, *(values[:, None] for values in state))
-    return tuple(tuple(term[:, 0].tolist()) for term in terms) + (
-        tuple(sum(terms)[:, 0].tolist()),)
 
 
 def chain_mass_matrix(model: ChainInertia, q: npt.ArrayLike) -> np.ndarray:

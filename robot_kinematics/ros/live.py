@@ -20,7 +20,7 @@ import math
 import time
 
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from robot_kinematics.core.chain_dynamics import state_terms
+from robot_kinematics.core.chain_state import state_terms
 from robot_kinematics.core.dynamics import TERM_NAMES
 from robot_kinematics.core.state_estimator import StateEstimator
 from robot_kinematics.core.validation import shorten
