@@ -98,6 +98,13 @@ def joint_state(header: Header, names, positions=(), efforts=(), velocities=()) 
                       velocity=array('d', velocities), effort=array('d', efforts))
 
 
+def refill_joint_state(message: JointState, header: Header, positions, efforts) -> JointState:
+    """Overwrite ``message``'s header, positions (rad) and efforts (N m); give it back."""
+    message.header = header
+    message.position, message.effort = array('d', positions), array('d', efforts)
+    return message
+
+
 def trajectory_message(header: Header, joint_names,
                        move: LineTrajectory | PoseLine) -> JointTrajectory:
     """Build the joint-space trajectory of a sampled move: positions, velocities, accelerations."""
@@ -264,6 +271,14 @@ def refill_torque_message(message: JointTorques, stamp_ns: int, rows: dict, k: i
     message.header.stamp.sec, message.header.stamp.nanosec = divmod(stamp_ns, NANOSECONDS)
     for name, values in rows.items():
         setattr(message, name, array('d', values[k]))
+
+
+def refill_state_torques(message: JointTorques, header: Header, rows) -> JointTorques:
+    """Overwrite ``message``'s header and terms with one state's rows: the six, then the total."""
+    message.header = header
+    for name, row in zip(TERM_NAMES + ('total',), rows):
+        setattr(message, name, array('d', row))
+    return message
 
 
 def torque_profile_message(start_ns: int, frame_id: str, joint_names, time: np.ndarray,

@@ -21,13 +21,13 @@ import time
 
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from robot_kinematics.core.chain_state import state_terms
-from robot_kinematics.core.dynamics import TERM_NAMES
 from robot_kinematics.core.state_estimator import StateEstimator
 from robot_kinematics.core.validation import shorten
 from robot_kinematics.ros import conversions, runner
 from robot_kinematics.ros.qos import QUIET, QUIET_SUBSCRIPTION, STREAM
 from robot_kinematics_msgs.msg import JointTorques
 from sensor_msgs.msg import JointState
+from std_msgs.msg import Header
 
 STATES = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
                     reliability=ReliabilityPolicy.BEST_EFFORT,
@@ -65,6 +65,10 @@ class LiveBreakdown:
         self._settings = settings
         self._estimator = StateEstimator(settings.state_window, settings.max_state_gap)
         self._orders.clear()
+        # One message of each kind, refilled for every state: publish serialises it at once.
+        names = list(settings.arm.joint_names)
+        self._gravity_message = conversions.joint_state(Header(), names)
+        self._torque_message = conversions.torque_message(0, '', names, {}, 0)
 
     def published(self, stamp_ns: int) -> None:
         """Note a state the node itself published, so that it is not analysed."""
@@ -118,22 +122,18 @@ class LiveBreakdown:
             self._said_estimated = True
             self._node.get_logger().info('joint_states carry no velocities: estimating them '
                                          'from the positions')
-        names = list(arm.joint_names)
         ready = estimate.qdd is not None
-        rest = (0.0,) * len(names)
+        rest = (0.0,) * len(q)
         rows = state_terms(arm, q, estimate.qd if ready else rest,
                            estimate.qdd if ready else rest)
-        *rows, total = rows
         # The total is finite only where every term is: nothing non-finite is published.
-        if not all(map(math.isfinite, total)):
+        if not all(map(math.isfinite, rows[-1])):
             self._warn('overflow', 'the torques overflow: filter reset')
             self._estimator.reset()
             return
-        self._gravity_publisher.publish(conversions.joint_state(state.header, names, q,
-                                                                rows[-1]))
+        self._gravity_publisher.publish(conversions.refill_joint_state(
+            self._gravity_message, state.header, q, rows[5]))
         if not ready:
             return
-        terms = {name: [row] for name, row in zip(TERM_NAMES, rows)}
-        terms['total'] = [total]
-        self._torque_publisher.publish(conversions.torque_message(
-            stamp, state.header.frame_id, names, terms, 0))
+        self._torque_publisher.publish(conversions.refill_state_torques(
+            self._torque_message, state.header, rows))
