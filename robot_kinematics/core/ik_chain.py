@@ -80,15 +80,14 @@ class Geometry:
 @lru_cache(maxsize=64)
 def classify(chain: SerialChain) -> Geometry:
     """Find the axes' parallels and intersections and the closed form or search that fits."""
-    omega, points, _ = chain.screw_axes
+    omega = chain.screw_axes[0]
     n = chain.n_joints
     pairs = [(i, j) for i in range(n) for j in range(i + 1, n)]
     parallels = tuple((i, j) for i, j in pairs if parallel(omega, i, j))
-    intersections = tuple((i, j) for i, j in pairs
-                          if meeting_point(omega, points, i, j) is not None)
+    intersections = tuple((i, j) for i, j in pairs if meeting_point(chain, i, j) is not None)
     labels = tuple(f'shoulder_{a}_elbow_{b}_wrist_{c}'
                    for a in BRANCHES for b in BRANCHES for c in BRANCHES)
-    if n == 6 and _wrist_centre(omega, points) is not None and (1, 2) in parallels \
+    if n == 6 and _wrist_centre(chain) is not None and (1, 2) in parallels \
             and (0, 1) not in parallels:
         return Geometry('spherical_wrist_two_parallel',
                         'closed form: subproblems 4, 3, 1, 4, 1, 1', parallels, intersections,
@@ -109,9 +108,9 @@ def classify(chain: SerialChain) -> Geometry:
                     parallels, intersections)
 
 
-def _wrist_centre(omega, points):
+def _wrist_centre(chain):
     """Find the point where axes 4, 5 and 6 meet, or None."""
-    first, second = meeting_point(omega, points, 3, 4), meeting_point(omega, points, 4, 5)
+    first, second = meeting_point(chain, 3, 4), meeting_point(chain, 4, 5)
     if first is None or second is None or np.linalg.norm(first - second) > GEOMETRY_TOLERANCE:
         return None
     return first
@@ -198,7 +197,7 @@ def as_paper_arm(chain: SerialChain) -> SixLinkArm | None:
     if chain.n_joints != 6:
         return None
     omega, points, home = chain.screw_axes
-    wrist = meeting_point(omega, points, 4, 5)
+    wrist = meeting_point(chain, 4, 5)
     if wrist is None:
         return None
     lengths = (points[1][2], np.linalg.norm(points[2] - points[1]),
@@ -322,7 +321,7 @@ def _solve_spherical_wrist(chain, poses, free=False):
     NumPy calls.
     """
     omega, points, _ = chain.screw_axes
-    centre = _wrist_centre(omega, points)
+    centre = _wrist_centre(chain)
     k = omega[1]
     m = len(poses)
     target = targets(chain, poses, centre)  # (M, 3)
@@ -368,7 +367,7 @@ def _solve_three_parallel(chain, poses, free=False):
     elbow, where the construction would take theta6 = 0.
     """
     omega, points, home = chain.screw_axes
-    centre = meeting_point(omega, points, 4, 5)
+    centre = meeting_point(chain, 4, 5)
     k = omega[1]
     m = len(poses)
     target = targets(chain, poses, centre)

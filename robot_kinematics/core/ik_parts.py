@@ -10,6 +10,8 @@ at ``q = 0`` joint ``i`` turns about the line ``(omega_i, p_i)``, and
 parallel, the distance between their lines is below it (m).
 """
 
+from functools import lru_cache
+
 import numpy as np
 
 from robot_kinematics.core.backend import ARRAY
@@ -25,8 +27,20 @@ def parallel(omega, i: int, j: int) -> bool:
     return float(np.linalg.norm(cross(omega[i], omega[j]))) < GEOMETRY_TOLERANCE
 
 
-def meeting_point(omega, points, i: int, j: int):
+def meeting_point(chain: SerialChain, i: int, j: int):
     """Find the point (3,) where the lines of axes ``i`` and ``j`` meet at ``q = 0``, or None."""
+    return _meeting_points(chain)[i, j]
+
+
+@lru_cache(maxsize=64)
+def _meeting_points(chain: SerialChain) -> dict:
+    """Find where each pair of axes ``(i, j)``, ``i < j``, meets (read-only arrays), or None."""
+    omega, points, _ = chain.screw_axes
+    n = chain.n_joints
+    return {(i, j): _meeting(omega, points, i, j) for i in range(n) for j in range(i + 1, n)}
+
+
+def _meeting(omega, points, i, j):
     if parallel(omega, i, j):
         return None
     normal = cross(omega[i], omega[j])
@@ -35,7 +49,9 @@ def meeting_point(omega, points, i: int, j: int):
         return None
     # Closest point on line i to line j.
     t = cross(gap, omega[j]) @ normal / (normal @ normal)
-    return points[i] + t * omega[i]
+    point = points[i] + t * omega[i]
+    point.setflags(write=False)
+    return point
 
 
 def targets(chain: SerialChain, poses, point):
@@ -67,7 +83,14 @@ def turn(omega, angle, v):
 
 def normal_to(axis):
     """Give a unit vector normal to the unit ``axis``: the first of its frame's axes."""
-    return axis_frame(np.asarray(axis, dtype=np.float64))[:, 0]
+    return _normal(tuple(np.asarray(axis, dtype=np.float64).tolist()))
+
+
+@lru_cache(maxsize=256)
+def _normal(axis: tuple) -> np.ndarray:
+    normal = axis_frame(np.array(axis))[:, 0]
+    normal.setflags(write=False)
+    return normal
 
 
 def _pose_error(chain, q, poses):

@@ -99,9 +99,8 @@ DUPLICATE = 1e-6
 
 def applies(chain: SerialChain) -> bool:
     """Say whether axes 1 and 2 meet and axes 5 and 6 meet."""
-    omega, points, _ = chain.screw_axes
-    return chain.n_joints == 6 and meeting_point(omega, points, 0, 1) is not None \
-        and meeting_point(omega, points, 4, 5) is not None
+    return chain.n_joints == 6 and meeting_point(chain, 0, 1) is not None \
+        and meeting_point(chain, 4, 5) is not None
 
 
 def solve_by_search(chain: SerialChain, poses: np.ndarray, free: bool = False):
@@ -129,7 +128,7 @@ def _roots(chain, poses):
     omega, points, home = chain.screw_axes
     m = len(poses)
     goal6 = poses[:, :3, :3] @ (home[:3, :3].T @ omega[5])
-    centre = targets(chain, poses, meeting_point(omega, points, 4, 5))
+    centre = targets(chain, poses, meeting_point(chain, 4, 5))
     grid = np.linspace(-np.pi, np.pi, SAMPLES, endpoint=False)
     step = grid[1] - grid[0]
     # One curve per (pose, branch): branch bit 0 picks theta3's root, bit 1 theta2's; one
@@ -310,9 +309,9 @@ def _alignment(chain, theta4, branch, centre, goal6):
     holds by how much its subproblems missed (0 where both have roots).
     """
     omega, points, _ = chain.screw_axes
-    shoulder = meeting_point(omega, points, 0, 1)
+    shoulder = meeting_point(chain, 0, 1)
     x = rotate(omega[3], points[3], theta4, np.broadcast_to(
-        meeting_point(omega, points, 4, 5), centre.shape))
+        meeting_point(chain, 4, 5), centre.shape))
     reach = np.linalg.norm(centre - shoulder, axis=-1)
     plus3, minus3, missed3, _, _ = rotations_to_distance(
         omega[2], x - points[2], shoulder - points[2], reach)
