@@ -103,6 +103,7 @@ def service_latency(node):
     print(f'solve_ik with no work (a pose in another frame: the SolveIK types alone): p50 '
           f'{idle50:.3f} ms, {idle50 / floor50:.2f}x the empty service; {idle_rate:,.0f} calls/s, '
           f'{idle_rate / floor_rate:.2f} of its rate')
+    print(f'solve_ik against solve_ik with no work: p50 {p50 / idle50:.2f}x (target <= 2x)')
 
 
 def end_to_end(node):

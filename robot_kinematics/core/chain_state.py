@@ -48,10 +48,7 @@ def state_terms(model: ChainInertia | ThreeLinkArm, q, qd, qdd) -> tuple[tuple[f
     if isinstance(model, ThreeLinkArm):
         return state_torque_terms(model, q, qd, qdd)
     n = model.chain.n_joints
-    q, qd, qdd = (finite_array(values, name, (n,)) for values, name in ((q, 'q'), (qd, 'qd'),
-                                                                        (qdd, 'qdd')))
-    if q.ndim != 1 or qd.ndim != 1 or qdd.ndim != 1:
-        raise ValueError(f'one state is {n} floats each of q, qd and qdd')
+    q, qd, qdd = _one_state(n, q, qd, qdd)
     axes, bodies, composite = _spatial(model, q)
     # [k, a, j]: component a of I^c_k S_j; its diagonal k = j is I^c_k S_k.
     carried = composite @ axes.T
@@ -70,6 +67,20 @@ def state_terms(model: ChainInertia | ThreeLinkArm, q, qd, qdd) -> tuple[tuple[f
     terms[5] = np.einsum('ka,ka->k', axes, composite[:, :, 3:] @ -model.arrays.gravity[:, 0, 0])
     terms[6] = terms[:6].sum(axis=0)
     return tuple(map(tuple, terms.tolist()))
+
+
+def _one_state(n: int, q, qd, qdd) -> np.ndarray:
+    """Give ``q, qd, qdd`` as one array (3, n); ValueError naming the one that is not n floats."""
+    try:
+        state = np.array((q, qd, qdd), dtype=np.float64)
+    except (TypeError, ValueError):  # ragged: the check below names the culprit
+        state = None
+    if state is not None and state.shape == (3, n) and np.isfinite(state).all():
+        return state
+    for values, name in ((q, 'q'), (qd, 'qd'), (qdd, 'qdd')):
+        if finite_array(values, name, (n,)).ndim != 1:
+            break
+    raise ValueError(f'one state is {n} floats each of q, qd and qdd')
 
 
 def _spatial(model, q):
