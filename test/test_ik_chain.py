@@ -240,3 +240,18 @@ def test_base_and_tip_choose_a_sub_chain_and_fixed_joints_fold_in():
     np.testing.assert_allclose(forward_kinematics(middle, q[:, 2:5]), expected, atol=1e-12)
     # tool0 hangs on a fixed joint after link_6: folded into the tip.
     assert chain_from_urdf(text).tip_link == 'tool0'
+
+
+@pytest.mark.parametrize('name', ['ur5e', 'puma560', 'jaco2'])
+@pytest.mark.parametrize('bad, message', [
+    (np.diag([1.0, 1.0, -1.0, 1.0]), 'is not a rigid transform'),
+    (np.diag([2.0, 1.0, 1.0, 1.0]), 'is not a rigid transform'),
+    (np.eye(4) + np.eye(4, k=3) * 1e300, 'has a coordinate beyond'),
+])
+def test_a_bad_pose_is_refused_alone_and_named_in_a_batch(name, bad, message):
+    chain = chain_of(name)
+    with pytest.raises(ValueError, match=f'pose 0 {message}'):
+        solve_ik(chain, bad)
+    good = forward_kinematics(chain, np.zeros(6))
+    with pytest.raises(ValueError, match=f'pose 2 {message}'):
+        solve_ik(chain, np.stack([good, good, bad]))

@@ -33,7 +33,8 @@ from robot_kinematics.core.angles import TURN, wrap_angle, wrap_to_pi
 from robot_kinematics.core.backend import ARRAY, SCALAR
 from robot_kinematics.core.dh import compose
 from robot_kinematics.core.ik_solutions import fit_limits, IKSolutions, IKStatus
-from robot_kinematics.core.ik_solutions import not_a_transform, not_rigid, pose_columns
+from robot_kinematics.core.ik_solutions import not_a_transform, not_rigid, one_pose_columns
+from robot_kinematics.core.ik_solutions import pose_columns
 from robot_kinematics.core.ik_solutions import pose_errors, POSITION_BOUND, raise_for_first
 from robot_kinematics.core.ik_solutions import too_far
 from robot_kinematics.core.models import SixLinkArm
@@ -105,9 +106,8 @@ def solve_six_link_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = 
 
 def _solve_one(arm: SixLinkArm, pose: np.ndarray, wrap, tolerance):
     """Solve one pose on Python floats: no per-call array overhead."""
-    entries = pose.ravel().tolist()
-    columns = [entries[i::4][:3] for i in range(4)] + [entries[12:]]
-    if max(abs(entries[3]), abs(entries[7]), abs(entries[11])) > POSITION_BOUND:
+    columns = one_pose_columns(pose)
+    if max(map(abs, columns[3])) > POSITION_BOUND:
         raise too_far(0)
     if not_rigid(*columns):
         raise not_a_transform(0)

@@ -50,7 +50,8 @@ from robot_kinematics.core.ik_parts import GEOMETRY_TOLERANCE, meeting_point, no
 from robot_kinematics.core.ik_parts import polish, rotate, targets, turn
 from robot_kinematics.core.ik_search import solve_by_search
 from robot_kinematics.core.ik_solutions import fit_limits, IKSolutions, IKStatus
-from robot_kinematics.core.ik_solutions import not_a_transform, not_rigid, pose_columns
+from robot_kinematics.core.ik_solutions import not_a_transform, not_rigid, one_pose_columns
+from robot_kinematics.core.ik_solutions import pose_columns
 from robot_kinematics.core.ik_solutions import pose_errors, POSITION_BOUND, raise_for_first
 from robot_kinematics.core.ik_solutions import too_far
 from robot_kinematics.core.models import SixLinkArm
@@ -263,7 +264,8 @@ def _pairs(pairs) -> str:
 
 
 def _check_poses(poses: np.ndarray) -> None:
-    raise_for_first(not_rigid(*pose_columns(poses)), not_a_transform)
+    columns = one_pose_columns(poses[0]) if len(poses) == 1 else pose_columns(poses)
+    raise_for_first(np.atleast_1d(not_rigid(*columns)), not_a_transform)
     raise_for_first(np.abs(poses[:, :3, 3]).max(axis=-1) > POSITION_BOUND, too_far)
 
 

@@ -105,6 +105,12 @@ def pose_columns(poses: np.ndarray) -> list:
     return [entries[i:12:4] for i in range(4)] + [entries[12:]]
 
 
+def one_pose_columns(pose: np.ndarray) -> list:
+    """Split one pose (4, 4) like :func:`pose_columns`, into lists of Python floats."""
+    entries = pose.ravel().tolist()
+    return [entries[i:12:4] for i in range(4)] + [entries[12:]]
+
+
 def not_rigid(n, o, a, p, bottom):
     """
     Flag the poses that are not rigid transforms within :data:`RIGIDITY_TOLERANCE`.
