@@ -34,6 +34,10 @@ from types import SimpleNamespace
 import numpy as np
 
 
+FEW_ANGLES = 64
+"""Below this many angles :func:`_array_cos_sin` calls ``cos`` and ``sin``."""
+
+
 def _array_cos_sin(angle):
     r"""
     Cosine and sine of an array from one half-angle tangent.
@@ -46,8 +50,11 @@ def _array_cos_sin(angle):
     Accurate to about one ulp of ``max(1, |x|)``, also near ``x = pi`` where
     ``t`` is large. NumPy vectorises float64 ``tan`` with SIMD where its
     ``cos`` and ``sin`` can run scalar, so this is several times faster than
-    calling both (``bench/`` measures the kernels).
+    calling both (``bench/`` measures the kernels). Below :data:`FEW_ANGLES` angles the
+    calls cost more than the arithmetic, and ``cos`` and ``sin`` are two calls instead of seven.
     """
+    if np.size(angle) < FEW_ANGLES:
+        return np.cos(angle), np.sin(angle)
     t = np.tan(0.5 * angle)
     two_over = 2.0 / (1.0 + t * t)
     return two_over - 1.0, two_over * t

@@ -77,8 +77,16 @@ def turn(omega, angle, v):
     """
     omega, v = np.asarray(omega), np.asarray(v)
     cosine, sine = ARRAY.cos_sin(np.asarray(angle)[..., None])
-    across = v @ cross_matrix(-omega)
+    across = v @ _right_cross(tuple(omega.tolist()))
     return v * cosine + across * sine + np.multiply.outer((v @ omega), omega) * (1.0 - cosine)
+
+
+@lru_cache(maxsize=256)
+def _right_cross(axis: tuple) -> np.ndarray:
+    """``[-axis]_x`` of one fixed axis, made once (read-only): ``v [-axis]_x = axis x v``."""
+    matrix = cross_matrix(-np.array(axis))
+    matrix.setflags(write=False)
+    return matrix
 
 
 def normal_to(axis):
