@@ -88,6 +88,37 @@ def test_the_three_link_arm_through_its_urdf_is_the_papers_closed_form(rng):
     for name in TERM_NAMES:
         np.testing.assert_allclose(getattr(general, name), getattr(closed, name), rtol=0,
                                    atol=1e-12, err_msg=name)
+    for k in range(0, STATES, 10):  # and one state on the live path's equations
+        live = state_terms(model, q[k], qd[k], qdd[k])
+        for name, row in zip(TERM_NAMES, live):
+            np.testing.assert_allclose(row, getattr(closed, name)[k], rtol=0, atol=1e-12,
+                                       err_msg=name)
+
+
+@pytest.mark.parametrize('tip', ['link_1', 'link_2'])
+def test_one_state_of_a_one_or_two_joint_chain_equals_pinocchios_split(tip, rng):
+    """The shortest chains, where the pairs of joints and the prefix products are degenerate."""
+    text = with_inertials('ur5e', 5)
+    model = chain_inertia_from_urdf(text, tip=tip)
+    n = model.chain.n_joints
+    assert n == int(tip[-1])
+    pin_model = pinocchio.buildModelFromXML(text)
+    pin_model.gravity.linear = np.array(model.gravity)
+    data = pin_model.createData()
+    q, qd, qdd = states(rng, 6)
+    for k in range(20):
+        full = np.zeros((3, 6))
+        full[:, :n] = q[k, :n], qd[k, :n], qdd[k, :n]
+        pq = configuration(pin_model, full[0])
+        pin_mass = pinocchio.crba(pin_model, data, pq)
+        mass = (np.triu(pin_mass) + np.triu(pin_mass, 1).T)[:n, :n]
+        gravity = pinocchio.computeGeneralizedGravity(pin_model, data, pq)[:n]
+        velocity = pinocchio.rnea(pin_model, data, pq, full[1], np.zeros(6))[:n] - gravity
+        total = pinocchio.rnea(pin_model, data, pq, full[1], full[2])[:n]
+        live = np.array(state_terms(model, *full[:, :n]))
+        for got, expected in ((live[0] + live[1], mass @ full[2, :n]), (live[5], gravity),
+                              (live[3] + live[4], velocity), (live[6], total)):
+            np.testing.assert_allclose(got, expected, rtol=0, atol=1e-9)
 
 
 @pytest.mark.parametrize('name, seed', [('ur5e', 1), ('puma560', 2), ('iiwa14', 3),
