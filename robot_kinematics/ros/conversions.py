@@ -300,12 +300,32 @@ def profile_terms(profile: JointTorqueProfile) -> dict:
             for name in TERM_NAMES + ('total',)}
 
 
+STATUS_NAMES = {int(status): status.name for status in IKStatus}
+"""Each :class:`IKStatus` code's name, as SolveIK's ``status`` strings carry it."""
+
+
+def solution_messages(joint_names, count: int) -> list:
+    """Make ``count`` JointStates naming ``joint_names``, for :func:`fill_solve_ik_response`."""
+    return [joint_state(Header(), joint_names) for _ in range(count)]
+
+
 def fill_solve_ik_response(response, solutions, joint_names, header: Header,
-                           labels=CONFIGURATIONS) -> None:
-    """Copy the solutions, their labels, validity and residuals into a SolveIK response."""
-    statuses = [IKStatus(code).name for code in solutions.status.tolist()]
+                           labels=CONFIGURATIONS, messages=None) -> None:
+    """
+    Copy the solutions, their labels, validity and residuals into a SolveIK response.
+
+    ``messages``, JointStates naming ``joint_names`` (:func:`solution_messages`), are
+    refilled instead of building new ones: a service response is serialised as soon as its
+    callback returns, so one set serves every call.
+    """
+    statuses = [STATUS_NAMES[code] for code in solutions.status.tolist()]
     valid = solutions.valid.tolist()
-    response.solutions = [joint_state(header, joint_names, q) for q in solutions.q.tolist()]
+    q = solutions.q.tolist()
+    if messages is None or len(messages) != len(q):
+        messages = solution_messages(joint_names, len(q))
+    for message, positions in zip(messages, q):
+        message.header, message.position = header, array('d', positions)
+    response.solutions = messages
     response.configurations = list(labels)
     response.valid = valid
     response.status = statuses

@@ -99,6 +99,7 @@ class IKServiceNode(Node):
     def __init__(self, **kwargs):
         super().__init__('ik_service_node', **kwargs)
         self._chain, self._description = None, None  # the described arm and its text
+        self._answers = (None, [])  # (joint names, count) and the JointStates refilled for them
         self._solver = parameters.manage(self, PARAMETERS, build_solver, self._use)
         self._service = self.create_service(SolveIK, 'solve_ik', self._solve, qos_profile=SERVICE)
         description.follow(self, self._use_chain, read=self._read, first=None,
@@ -163,8 +164,12 @@ class IKServiceNode(Node):
             response.nearest = int(rank_by_seed(solutions, seed)[0])
         labels = (ik_chain.configurations(arm) if isinstance(arm, SerialChain)
                   else CONFIGURATIONS)
-        conversions.fill_solve_ik_response(response, solutions, arm.joint_names,
-                                           request.pose.header, labels)
+        names = tuple(arm.joint_names)
+        if self._answers[0] != (names, len(labels)):
+            self._answers = ((names, len(labels)),
+                             conversions.solution_messages(names, len(labels)))
+        conversions.fill_solve_ik_response(response, solutions, names, request.pose.header,
+                                           labels, self._answers[1])
         return response
 
 
