@@ -284,8 +284,8 @@ def joint_poses(chain: SerialChain, q: np.ndarray) -> np.ndarray:
     Take :func:`chain_frames`' partial products as 4x4 matrices (n, ..., 4, 4), for few samples.
 
     ``q`` (n, ...) as in :func:`compose_chain`; ``[i]`` is ``F_0 R_z(q_1) ... R_z(q_{i+1})``,
-    the product of the factors ``F_k R_z(q_{k+1})`` summed up in log2(n) steps (a prefix
-    product by doubling, about ten NumPy calls for any n).
+    the factors ``F_k R_z(q_{k+1})`` multiplied in ``ceil(log2 n)`` rounds of batched products
+    (a prefix product by doubling: about ten NumPy calls for any n).
     """
     cos_q, sin_q = np.cos(q), np.sin(q)
     turns = np.zeros(q.shape + (4, 4))
