@@ -11,9 +11,11 @@ rotation's inverse), every solution it returns is checked with this package's
 forward kinematics, and then printed: the solutions per pose that reproduce it
 (to 1e-9) for random poses and for poses on the straight-wrist set (theta5 = 0
 or pi) and within 1e-7 rad of it, the poses with none, and the time of one pose
-and of a batch, one thread, ratios in the same run. Then the Robotics Toolbox's
-``ikine_LM`` (one solution from q = 0) on its DH model of the arm, checked equal to
-the URDF chain's forward kinematics first, one pose and a loop over poses.
+and of a batch, one thread, ratios in the same run, and EAIK's batch again with its
+solutions put through the check this package's own pass (``ik_chain.residuals``,
+eight slots a pose). Then the Robotics Toolbox's ``ikine_LM`` (one solution from
+q = 0) on its DH model of the arm, checked equal to the URDF chain's forward kinematics
+first, one pose and a loop over poses.
 """
 
 import statistics
@@ -24,6 +26,7 @@ from eaik.IK_HP import HPRobot
 import numpy as np
 
 from robot_kinematics.core import forward_kinematics, SixLinkArm, solve_ik
+from robot_kinematics.core.ik_chain import residuals
 from robot_kinematics.core.urdf_chain import chain_from_urdf
 from robot_kinematics.robots import ROBOTS
 
@@ -48,6 +51,15 @@ def reproducing(chain, q, pose) -> int:
     gap = np.maximum(np.linalg.norm(fk[:, :3, 3] - pose[:3, 3], axis=-1),
                      np.abs(fk[:, :3, :3] - pose[:3, :3]).max(axis=(-2, -1)))
     return int((gap < TOLERANCE).sum())
+
+
+def padded(found) -> np.ndarray:
+    """Lay out EAIK's solutions of a batch as (M, 8, 6), zeros where a pose has fewer."""
+    q = np.zeros((len(found), 8, 6))
+    for row, solution in zip(q, found):
+        solutions = np.reshape(solution.Q, (-1, 6))[:8]
+        row[:len(solutions)] = solutions
+    return q
 
 
 def best_of(function, repeats: int) -> float:
@@ -119,6 +131,11 @@ def compare(name: str, chain, rng) -> None:
               f'ours / EAIK {ours_one / peer_one:.1f}x')
         print(f'  batch of {batch_size:,}, one thread: ours {ours_batch * 1e6:.2f} us a pose, '
               f'EAIK {peer_batch * 1e6:.2f} us: EAIK / ours {peer_batch / ours_batch:.2f}x')
+        # Eight slots a pose, checked by the function that checks ours
+        found = padded(peer.IK_batched(as_list, 1))
+        checked = peer_batch + best_of(lambda: residuals(chain, found, poses), 3) / batch_size
+        print(f"  the same with EAIK's solutions checked as ours are: EAIK "
+              f'{checked * 1e6:.2f} us a pose: EAIK / ours {checked / ours_batch:.2f}x')
     else:
         print(f'  one pose: ours {ours_one * 1e6:.1f} us; batch of {batch_size:,}: '
               f'{ours_batch * 1e6:.1f} us a pose')

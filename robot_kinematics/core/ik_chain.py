@@ -151,12 +151,12 @@ def solve_chain_ik(chain: SerialChain, T_base_tip: npt.ArrayLike, wrap: bool = T
     solver = _SOLVERS[geometry.name]
     # (M, 8, 6) angles, (M, 8) status codes of the construction, and where an angle was free
     q, flags, free_wrist = solver(chain, poses)
-    position_error, orientation_error = _residuals(chain, q, poses)
+    position_error, orientation_error = residuals(chain, q, poses)
     singular = (free_wrist & ((position_error > tolerance)
                               | (orientation_error > tolerance))).any(axis=1)
     if singular.any():  # a free angle: the choice that reaches, where that is another
         chosen, chosen_flags, _ = solver(chain, poses[singular], free=True)
-        errors = _residuals(chain, chosen, poses[singular])
+        errors = residuals(chain, chosen, poses[singular])
         better = np.maximum(*errors) < np.maximum(position_error[singular],
                                                   orientation_error[singular])
         _keep_better(singular, better, ((q, chosen), (flags, chosen_flags),
@@ -169,7 +169,7 @@ def solve_chain_ik(chain: SerialChain, T_base_tip: npt.ArrayLike, wrap: bool = T
     if near.any():
         goals = np.broadcast_to(poses[:, None], q.shape[:2] + (4, 4))[near]
         polished = polish(chain, q[near], goals, POLISH_STEPS)
-        errors = _residuals(chain, polished[:, None], goals)
+        errors = residuals(chain, polished[:, None], goals)
         better = np.maximum(*errors)[:, 0] < worst[near]
         _keep_better(near, better, ((q, polished), (position_error, errors[0][:, 0]),
                                     (orientation_error, errors[1][:, 0])))
@@ -249,8 +249,13 @@ def _keep_better(where, better, pairs) -> None:
         array[where] = part
 
 
-def _residuals(chain, q, poses):
-    """Position (m) and rotation angle (rad) by which the solutions ``q`` (M, K, 6) miss."""
+def residuals(chain: SerialChain, q: np.ndarray, poses: np.ndarray):
+    """
+    Measure by how much solutions ``q`` (M, K, 6) of poses (M, 4, 4) miss them.
+
+    Returns the position (m) and rotation angle (rad) errors, (M, K) each: the check every
+    solution of :func:`solve_chain_ik` passes, usable on any solver's solutions.
+    """
     if q.shape[0] * q.shape[1] < FEW:
         columns = np.moveaxis(chain_forward_kinematics(chain, q)[..., :3, :], (-2, -1), (1, 0))
     else:
