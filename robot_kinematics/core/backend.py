@@ -34,8 +34,10 @@ from types import SimpleNamespace
 import numpy as np
 
 
-FEW_ANGLES = 64
-"""Below this many angles :func:`_array_cos_sin` calls ``cos`` and ``sin``."""
+FEW = 64
+"""Below this many samples a NumPy call costs more than its arithmetic: the core takes its
+few-sample paths below it (``cos`` and ``sin`` here, 4x4 products in ``core/chain.py``, one call
+a sum or product in ``core/chain_dynamics.py``)."""
 
 
 def _array_cos_sin(angle):
@@ -50,10 +52,10 @@ def _array_cos_sin(angle):
     Accurate to about one ulp of ``max(1, |x|)``, also near ``x = pi`` where
     ``t`` is large. NumPy vectorises float64 ``tan`` with SIMD where its
     ``cos`` and ``sin`` can run scalar, so this is several times faster than
-    calling both (``bench/`` measures the kernels). Below :data:`FEW_ANGLES` angles the
+    calling both (``bench/`` measures the kernels). Below :data:`FEW` angles the
     calls cost more than the arithmetic, and ``cos`` and ``sin`` are two calls instead of seven.
     """
-    if np.size(angle) < FEW_ANGLES:
+    if np.size(angle) < FEW:
         return np.cos(angle), np.sin(angle)
     t = np.tan(0.5 * angle)
     two_over = 2.0 / (1.0 + t * t)

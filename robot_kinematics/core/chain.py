@@ -37,7 +37,7 @@ import math
 import numpy as np
 import numpy.typing as npt
 
-from robot_kinematics.core.backend import ARRAY
+from robot_kinematics.core.backend import ARRAY, FEW
 from robot_kinematics.core.validation import finite_array
 
 ROUNDING = 1e-15
@@ -271,12 +271,6 @@ def chain_forward_kinematics(chain: SerialChain, q: npt.ArrayLike) -> np.ndarray
         pose[..., :3, j] = np.moveaxis(column, 0, -1)
     pose[..., 3, 3] = 1.0
     return pose
-
-
-FEW = 64
-"""Below this many configurations the product is taken as 4x4 matrices, each NumPy call then
-costing more than its arithmetic; above it axis by axis. ``chain_dynamics`` takes its few-sample
-path (one call a dot product, matrix product or sum over the joints) below it too."""
 
 
 def joint_poses(chain: SerialChain, q: np.ndarray) -> np.ndarray:

@@ -52,7 +52,8 @@ import math
 import numpy as np
 import numpy.typing as npt
 
-from robot_kinematics.core.chain import chain_frames, FEW, joint_poses, SerialChain
+from robot_kinematics.core.backend import FEW
+from robot_kinematics.core.chain import chain_frames, joint_poses, SerialChain
 from robot_kinematics.core.dynamics import joint_torque_terms
 from robot_kinematics.core.dynamics import TorqueTerms
 from robot_kinematics.core.models import ThreeLinkArm

@@ -59,7 +59,7 @@ def state_terms(model: ChainInertia | ThreeLinkArm, q, qd, qdd) -> tuple[tuple[f
     terms[0] = np.diagonal(mass) * qdd
     terms[1] = mass @ qdd - terms[0]
     terms[2] = model.arrays.rotor_inertias[:, 0] * qdd
-    spins = _motion_cross(axes)
+    spins = _cross_matrices(axes)
     crossed = np.swapaxes(spins @ axes.T, 1, 2)  # [i, j]: S_i x S_j
     christoffel = np.einsum('ija,ija->ij', crossed, carried[pairs.later, :, pairs.second])
     terms[3] = christoffel @ (qd * qd)
@@ -95,7 +95,7 @@ def _spatial(model, q):
     return axes, bodies, np.cumsum(bodies[::-1], axis=0)[::-1]
 
 
-def _motion_cross(motions):
+def _cross_matrices(motions):
     """Give ``[u]x = [[[omega]x, 0], [[v]x, [omega]x]]`` (n, 6, 6) of motions (n, 6)."""
     spins = cross_matrix(motions.reshape(-1, 2, 3))
     matrices = np.zeros((len(motions), 6, 6))

@@ -32,7 +32,7 @@ import numpy.typing as npt
 from robot_kinematics.core.angles import TURN, wrap_angle, wrap_to_pi
 from robot_kinematics.core.backend import ARRAY, SCALAR
 from robot_kinematics.core.dh import compose
-from robot_kinematics.core.ik_solutions import fit_limits, IKSolutions, IKStatus
+from robot_kinematics.core.ik_solutions import check_poses, fit_limits, IKSolutions, IKStatus
 from robot_kinematics.core.ik_solutions import not_a_transform, not_rigid, one_pose_columns
 from robot_kinematics.core.ik_solutions import pose_columns
 from robot_kinematics.core.ik_solutions import pose_errors, POSITION_BOUND, raise_for_first
@@ -106,11 +106,8 @@ def solve_six_link_ik(arm: SixLinkArm, T_base_tool: npt.ArrayLike, wrap: bool = 
 
 def _solve_one(arm: SixLinkArm, pose: np.ndarray, wrap, tolerance):
     """Solve one pose on Python floats: no per-call array overhead."""
+    check_poses(pose[None])
     columns = one_pose_columns(pose)
-    if max(map(abs, columns[3])) > POSITION_BOUND:
-        raise too_far(0)
-    if not_rigid(*columns):
-        raise not_a_transform(0)
     solutions, status = _eight_solutions(arm, *columns[0:4:2], columns[3], tolerance, SCALAR)
     if wrap:
         solutions = [[wrap_angle(angle) for angle in row] for row in solutions]

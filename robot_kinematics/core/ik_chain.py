@@ -41,19 +41,16 @@ import numpy.typing as npt
 
 from robot_kinematics.core import ik_search
 from robot_kinematics.core.angles import wrap_to_pi
-from robot_kinematics.core.backend import ARRAY
-from robot_kinematics.core.chain import chain_forward_kinematics, compose_chain, FEW
+from robot_kinematics.core.backend import ARRAY, FEW
+from robot_kinematics.core.chain import chain_forward_kinematics, compose_chain
 from robot_kinematics.core.chain import SerialChain
 from robot_kinematics.core.dh import forward_kinematics
 from robot_kinematics.core.ik6 import CONFIGURATIONS, solve_six_link_ik
 from robot_kinematics.core.ik_parts import GEOMETRY_TOLERANCE, meeting_point, normal_to, parallel
 from robot_kinematics.core.ik_parts import polish, rotate, targets, turn
 from robot_kinematics.core.ik_search import solve_by_search
-from robot_kinematics.core.ik_solutions import fit_limits, IKSolutions, IKStatus
-from robot_kinematics.core.ik_solutions import not_a_transform, not_rigid, one_pose_columns
-from robot_kinematics.core.ik_solutions import pose_columns
-from robot_kinematics.core.ik_solutions import pose_errors, POSITION_BOUND, raise_for_first
-from robot_kinematics.core.ik_solutions import too_far
+from robot_kinematics.core.ik_solutions import check_poses, fit_limits, IKSolutions, IKStatus
+from robot_kinematics.core.ik_solutions import pose_columns, pose_errors
 from robot_kinematics.core.models import SixLinkArm
 from robot_kinematics.core.subproblems import cross, rotation_between, rotations_to_distance
 from robot_kinematics.core.subproblems import rotations_to_height
@@ -147,7 +144,7 @@ def solve_chain_ik(chain: SerialChain, T_base_tip: npt.ArrayLike, wrap: bool = T
     if seed is not None:
         seed = finite_array(seed, 'seed', (6,))
     poses, lead = batch(pose, 2)
-    _check_poses(poses)
+    check_poses(poses)
     solver = _SOLVERS[geometry.name]
     # (M, 8, 6) angles, (M, 8) status codes of the construction, and where an angle was free
     q, flags, free_wrist = solver(chain, poses)
@@ -266,12 +263,6 @@ def residuals(chain: SerialChain, q: np.ndarray, poses: np.ndarray):
 
 def _pairs(pairs) -> str:
     return ', '.join(f'{i + 1}-{j + 1}' for i, j in pairs) or 'none'
-
-
-def _check_poses(poses: np.ndarray) -> None:
-    columns = one_pose_columns(poses[0]) if len(poses) == 1 else pose_columns(poses)
-    raise_for_first(np.atleast_1d(not_rigid(*columns)), not_a_transform)
-    raise_for_first(np.abs(poses[:, :3, 3]).max(axis=-1) > POSITION_BOUND, too_far)
 
 
 def _status(shoulder, elbow, wrist):

@@ -101,14 +101,33 @@ def too_far(index: int) -> SampleError:
 
 def pose_columns(poses: np.ndarray) -> list:
     """Split (M, 4, 4) poses into their ``n, o, a, p`` columns (3, M) and last row (4, M)."""
-    entries = np.ascontiguousarray(poses.reshape(-1, 16).T)
-    return [entries[i:12:4] for i in range(4)] + [entries[12:]]
+    return _columns(np.ascontiguousarray(poses.reshape(-1, 16).T))
 
 
 def one_pose_columns(pose: np.ndarray) -> list:
     """Split one pose (4, 4) like :func:`pose_columns`, into lists of Python floats."""
-    entries = pose.ravel().tolist()
+    return _columns(pose.ravel().tolist())
+
+
+def _columns(entries) -> list:
+    """Take the columns and last row of row-major entries (16, ...): array rows or floats."""
     return [entries[i:12:4] for i in range(4)] + [entries[12:]]
+
+
+def check_poses(poses: np.ndarray) -> None:
+    """
+    Raise for the first of poses (M, 4, 4) beyond :data:`POSITION_BOUND`, else not rigid.
+
+    One pose is checked on Python floats (thirty array operations on one element cost more).
+    """
+    if len(poses) == 1:
+        columns = one_pose_columns(poses[0])
+        far, bent = [max(map(abs, columns[3])) > POSITION_BOUND], [not_rigid(*columns)]
+    else:
+        far = np.abs(poses[:, :3, 3]).max(axis=-1) > POSITION_BOUND
+        bent = not_rigid(*pose_columns(poses))
+    raise_for_first(np.asarray(far), too_far)
+    raise_for_first(np.asarray(bent), not_a_transform)
 
 
 def not_rigid(n, o, a, p, bottom):

@@ -247,36 +247,25 @@ def trajectory_start_ns(header: Header, now_ns: int, last_time: float) -> int:
 
 
 def torque_rows(terms: TorqueTerms) -> dict:
-    """Each term and the total as a list of per-point rows, ready for :func:`torque_message`."""
+    """Each of :data:`TORQUE_FIELDS` as a list of per-point rows (N m), the terms' order."""
     rows = {name: getattr(terms, name).tolist() for name in TERM_NAMES}
     rows['total'] = terms.total.tolist()
     return rows
 
 
-def torque_message(stamp_ns: int, frame_id: str, joint_names: list, rows: dict,
-                   k: int) -> JointTorques:
-    """Build the JointTorques message of point ``k`` of :func:`torque_rows`, at ``stamp_ns``."""
-    message = JointTorques(header=Header(frame_id=frame_id), joint_names=joint_names)
-    refill_torque_message(message, stamp_ns, rows, k)
-    return message
+TORQUE_FIELDS = TERM_NAMES + ('total',)
+"""The JointTorques arrays: the six terms, then the total."""
 
 
-def refill_torque_message(message: JointTorques, stamp_ns: int, rows: dict, k: int) -> None:
+def refill_torque_message(message: JointTorques, stamp_ns: int, point) -> JointTorques:
     """
-    Overwrite ``message``'s stamp and terms with point ``k`` of :func:`torque_rows`.
+    Overwrite ``message``'s stamp and arrays with one point: its rows in :data:`TORQUE_FIELDS`.
 
     ``publish`` serialises a message when it is called, so one message object
-    can carry a whole playback, without building one per point.
+    can carry a whole playback, or a live stream, without building one per point.
     """
     message.header.stamp.sec, message.header.stamp.nanosec = divmod(stamp_ns, NANOSECONDS)
-    for name, values in rows.items():
-        setattr(message, name, array('d', values[k]))
-
-
-def refill_state_torques(message: JointTorques, header: Header, rows) -> JointTorques:
-    """Overwrite ``message``'s header and terms with one state's rows: the six, then the total."""
-    message.header = header
-    for name, row in zip(TERM_NAMES + ('total',), rows):
+    for name, row in zip(TORQUE_FIELDS, point):
         setattr(message, name, array('d', row))
     return message
 
@@ -297,7 +286,7 @@ def profile_terms(profile: JointTorqueProfile) -> dict:
     """Unpack the terms and total of a JointTorqueProfile as (N, joints) arrays, N m, by name."""
     n_joints = len(profile.joint_names)
     return {name: np.asarray(getattr(profile, name)).reshape(-1, n_joints)
-            for name in TERM_NAMES + ('total',)}
+            for name in TORQUE_FIELDS}
 
 
 STATUS_NAMES = {int(status): status.name for status in IKStatus}
@@ -309,21 +298,18 @@ def solution_messages(joint_names, count: int) -> list:
     return [joint_state(Header(), joint_names) for _ in range(count)]
 
 
-def fill_solve_ik_response(response, solutions, joint_names, header: Header,
-                           labels=CONFIGURATIONS, messages=None) -> None:
+def fill_solve_ik_response(response, solutions, messages: list, header: Header,
+                           labels=CONFIGURATIONS) -> None:
     """
     Copy the solutions, their labels, validity and residuals into a SolveIK response.
 
-    ``messages``, JointStates naming ``joint_names`` (:func:`solution_messages`), are
-    refilled instead of building new ones: a service response is serialised as soon as its
-    callback returns, so one set serves every call.
+    ``messages``, one JointState per solution naming the arm's joints
+    (:func:`solution_messages`), are refilled rather than built anew: a service response
+    is serialised as soon as its callback returns, so one set serves every call.
     """
     statuses = [STATUS_NAMES[code] for code in solutions.status.tolist()]
     valid = solutions.valid.tolist()
-    q = solutions.q.tolist()
-    if messages is None or len(messages) != len(q):
-        messages = solution_messages(joint_names, len(q))
-    for message, positions in zip(messages, q):
+    for message, positions in zip(messages, solutions.q.tolist(), strict=True):
         message.header, message.position = header, array('d', positions)
     response.solutions = messages
     response.configurations = list(labels)

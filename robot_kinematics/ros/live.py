@@ -68,7 +68,7 @@ class LiveBreakdown:
         # One message of each kind, refilled for every state: publish serialises it at once.
         names = list(settings.arm.joint_names)
         self._gravity_message = conversions.joint_state(Header(), names)
-        self._torque_message = conversions.torque_message(0, '', names, {}, 0)
+        self._torque_message = JointTorques(header=Header(), joint_names=names)
 
     def published(self, stamp_ns: int) -> None:
         """Note a state the node itself published, so that it is not analysed."""
@@ -135,5 +135,6 @@ class LiveBreakdown:
             self._gravity_message, state.header, q, rows[5]))
         if not ready:
             return
-        self._torque_publisher.publish(conversions.refill_state_torques(
-            self._torque_message, state.header, rows))
+        self._torque_message.header.frame_id = state.header.frame_id
+        self._torque_publisher.publish(conversions.refill_torque_message(
+            self._torque_message, stamp, rows))

@@ -280,7 +280,8 @@ class DynamicsNode(Node):
             if not self.context.ok():
                 return
             stamp = int(stream.stamps[k])
-            conversions.refill_torque_message(message, stamp, stream.rows, k)
+            conversions.refill_torque_message(message, stamp, [
+                stream.rows[name][k] for name in conversions.TORQUE_FIELDS])
             self._torque_publisher.publish(message)
             if states:
                 self._live.published(stamp)

@@ -168,8 +168,8 @@ class IKServiceNode(Node):
         if self._answers[0] != (names, len(labels)):
             self._answers = ((names, len(labels)),
                              conversions.solution_messages(names, len(labels)))
-        conversions.fill_solve_ik_response(response, solutions, names, request.pose.header,
-                                           labels, self._answers[1])
+        conversions.fill_solve_ik_response(response, solutions, self._answers[1],
+                                           request.pose.header, labels)
         return response
 
 
